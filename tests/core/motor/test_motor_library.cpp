@@ -4,11 +4,11 @@
 // designations ("1109J440" = 1109 N*s). resolveMotor() for files and library ids.
 #include "ExpectInputError.h"
 #include "NearCompare.h"
+#include "ThreadCpuClock.h"
 #include "motor/Manufacturers.h"
 #include "motor/MotorLibrary.h"
 
 #include <QDir>
-#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -47,11 +47,11 @@ void TestMotorLibrary::bundledLoadsQuickly()
     // The first call parses resources/motors/thrustcurve-library.eng (1 MB, 1401 motors).
     // Target well under 100 ms in a release build; the bound here leaves room for debug builds
     // and a busy machine, the measured time is printed.
-    QElapsedTimer timer;
-    timer.start();
+    // CPU time of this thread (the load is single-threaded), so a busy machine cannot fail it.
+    loft::testsupport::ThreadCpuClock timer;
     const MotorLibrary& lib = MotorLibrary::bundled();
-    const qint64 ms = timer.elapsed();
-    qInfo("MotorLibrary::bundled(): %d motors in %lld ms from %s", int(lib.motors().size()), ms,
+    const double ms = timer.elapsedMs();
+    qInfo("MotorLibrary::bundled(): %d motors in %.0f ms of CPU from %s", int(lib.motors().size()), ms,
           lib.sourcePath().c_str());
     QVERIFY2(ms < 500, qPrintable(QString("took %1 ms").arg(ms)));
     QVERIFY(&MotorLibrary::bundled() == &lib);
