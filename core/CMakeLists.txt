@@ -38,5 +38,8 @@ loft_add_domain(files      DEPS loft_ork loft_io)
 
 add_library(loft_core INTERFACE)
 target_link_libraries(loft_core INTERFACE loft_files loft_ork loft_montecarlo loft_io loft_sim)
+# LOFT_VERSION: the project's version (top-level project()), the one home of that fact for
+# loft-cli --version, loft --version and Help > About.
 target_compile_definitions(loft_core INTERFACE
-  LOFT_RESOURCES_DIR="${LOFT_RESOURCES_DIR}")
+  LOFT_RESOURCES_DIR="${LOFT_RESOURCES_DIR}"
+  LOFT_VERSION="${PROJECT_VERSION}")

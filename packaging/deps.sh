@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libpugixml-dev zlib1g-dev libzip-dev
   libbenchmark-dev
   xvfb xauth x11-apps imagemagick
-  desktop-file-utils appstream
+  desktop-file-utils appstream help2man dpkg-dev
 )
 
 missing=()

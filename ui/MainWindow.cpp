@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "AboutDialog.h"
 #include "ChartExport.h"
 #include "ComponentActions.h"
 #include "ConditionsPanel.h"
@@ -183,11 +184,7 @@ void MainWindow::buildMenus()
     sim->addAction(tr("Cancel Monte &Carlo"), this, [this] { monteCarlo_->cancel(); });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About Loft"), this, [this] {
-        QMessageBox::about(this, tr("About Loft"),
-                           tr("<b>Loft %1</b><p>Design high-power model rockets and predict their flight.</p>")
-                               .arg(QApplication::applicationVersion()));
-    });
+    help->addAction(tr("&About Loft"), this, [this] { showAboutDialog(this); });
 
     QToolBar* bar = addToolBar(tr("Components"));
     bar->setObjectName("components");

@@ -4,6 +4,7 @@
 #include "FlightPage.h"
 #include "MainWindow.h"
 #include "MonteCarloPanel.h"
+#include "MotorImportDialog.h"
 
 #include <QApplication>
 #include <QEventLoop>
@@ -90,7 +91,19 @@ int takeScreenshot(MainWindow& w, const ScreenshotRequest& r)
     }
     w.showTab(tab);
     settle();
-    const QImage image = w.grab().toImage();
+    QImage image;
+    if (!r.importMotor.isEmpty()) {
+        MotorImportDialog dialog(w.document(), &w);
+        if (!dialog.loadFile(r.importMotor)) {
+            std::cerr << "loft: could not read the motor file " << r.importMotor.toStdString() << "\n";
+            return 2;
+        }
+        dialog.show();
+        settle();
+        image = dialog.grab().toImage();
+    } else {
+        image = w.grab().toImage();
+    }
     if (!image.save(r.file)) {
         std::cerr << "loft: could not write " << r.file.toStdString() << "\n";
         return 1;

@@ -40,7 +40,7 @@ int main(int argc, char** argv)
         return Ok;
     }
     if (name == "--version") {
-        std::cout << "loft-cli 0.1.0\n";
+        std::cout << "loft-cli " LOFT_VERSION "\n";
         return Ok;
     }
     auto it = commandRegistry().find(name);

@@ -3,5 +3,4 @@
 add_executable(loft main.cpp)
 target_link_libraries(loft PRIVATE loft_ui)
 target_compile_options(loft PRIVATE -Wall -Wextra)
-target_compile_definitions(loft PRIVATE LOFT_VERSION="${PROJECT_VERSION}")
 install(TARGETS loft RUNTIME DESTINATION bin)
