@@ -21,7 +21,7 @@ install(FILES "${CMAKE_SOURCE_DIR}/packaging/org.loft.Loft.svg"
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES "${CMAKE_SOURCE_DIR}/packaging/org.loft.Loft.mime.xml"
         DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME org.loft.Loft.xml)
-install(FILES "${CMAKE_SOURCE_DIR}/LICENSE" DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
+install(FILES "${CMAKE_SOURCE_DIR}/LICENSE" DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/loft RENAME copyright)
 
 # Man pages, generated from each program's --help (help2man comes from packaging/deps.sh).
 find_program(LOFT_HELP2MAN help2man)

@@ -75,8 +75,9 @@ QT_QPA_PLATFORM=offscreen /usr/bin/loft --version | grep -q "$version" || fail "
 grep -qi apogee flight.txt || fail "the flight summary names no apogee"
 /usr/bin/loft-cli montecarlo "$example" --runs 100 --json >mc.json || fail "loft-cli montecarlo --runs 100"
 grep -q '"runs": *100' mc.json || fail "the Monte Carlo did not report 100 runs"
-library=$(env -u LOFT_RESOURCES_DIR /usr/bin/loft-cli motor AeroTech:K550W --json | sed -n 's/.*"source_file": *"\([^"]*\)".*/\1/p')
-case "$library" in
+library=$(env -u LOFT_RESOURCES_DIR /usr/bin/loft-cli motor AeroTech:K550W --json 2>/dev/null \
+  | sed -n 's/.*"source_file": *"\([^"]*\)".*/\1/p')
+case "$(realpath -m "$library")" in
   /usr/share/loft/resources/motors/*) ;;
   *) fail "the installed loft-cli read its motor library from '$library', not /usr/share/loft" ;;
 esac
