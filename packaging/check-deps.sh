@@ -51,7 +51,7 @@ sort -u -o "$work/allowed" "$work/allowed"
 {
   sed -n '/set(CMAKE_MAKEFILE_DEPENDS/,/)/p' "$build_dir/CMakeFiles/Makefile.cmake" \
     | grep -o '"/[^"]*"' | tr -d '"'
-  find "$build_dir" -name '*.o.d' -print0 | xargs -0 -r cat | tr -s ' \\' '\n\n' | grep '^/' | sed 's/:$//'
+  find "$build_dir" -name '*.o.d' -print0 | xargs -0 -r cat | tr -s ' \\' '\n\n' | { grep '^/' || true; } | sed 's/:$//'
   find "$build_dir" -name link.txt -print0 | xargs -0 -r cat | tr ' ' '\n' | { grep -E '^/[^ ]+\.(so|a)(\.[0-9.]+)?$' || true; }
   find "$build_dir" -name link.txt -print0 | xargs -0 -r cat | tr ' ' '\n' | { grep -E '^-l[A-Za-z0-9_+.-]+$' || true; } \
     | sort -u | while read -r flag; do
