@@ -105,7 +105,8 @@ double FinAero::finCountInterference(int n)
 FinAero::FinAero(const FinGeometry& f, double refArea, double refLength, int interferenceFinCount)
     : name_(f.name), count_(std::max(0, f.count)), refArea_(refArea), refLength_(refLength),
       xRoot_(f.xRootLeadingEdge_m), bodyRadius_(std::max(0.0, f.bodyRadius_m)),
-      thickness_(std::max(0.0, f.thickness_m)), cant_(f.cant_rad), section_(f.crossSection)
+      thickness_(std::max(0.0, f.thickness_m)), cant_(f.cant_rad), section_(f.crossSection),
+      sectionSlope_(f.liftSlope_perRad > 0 ? f.liftSlope_perRad : 2 * M_PI)
 {
     const FinPlanform& pf = f.planform;
     span_ = pf.span_m;
@@ -211,8 +212,12 @@ FinAero::FinAero(const FinGeometry& f, double refArea, double refLength, int int
 double FinAero::subsonicLinear(double mach) const
 {
     // eq. 3.40 (Diederich's planform correlation with thin-airfoil 2 pi / beta, eq. 3.37-3.39).
+    // An airfoil's own section slope a0 enters Diederich's correlation through its efficiency
+    // kappa = a0 / (2 pi): the aspect-ratio term beta A / cos(sweep) becomes beta A / (kappa
+    // cos(sweep)) (DATCOM 4.1.3.2; RocketPy's fins take an airfoil's lift curve the same way), so
+    // the thin plate (kappa = 1) is unchanged.
     const double b = aeromath::beta(mach);
-    const double x = span_ * span_ / (area_ * cosMidSweep_);
+    const double x = span_ * span_ / (area_ * cosMidSweep_) * (2 * M_PI / sectionSlope_);
     const double u = b * x;
     return 2 * M_PI * span_ * span_ / refArea_ / (1.0 + std::sqrt(1.0 + u * u));
 }
@@ -220,7 +225,7 @@ double FinAero::subsonicLinear(double mach) const
 double FinAero::subsonicLinearSlope(double mach) const
 {
     const double b = aeromath::beta(mach);
-    const double x = span_ * span_ / (area_ * cosMidSweep_);
+    const double x = span_ * span_ / (area_ * cosMidSweep_) * (2 * M_PI / sectionSlope_);
     const double u = b * x;
     const double root = std::sqrt(1.0 + u * u);
     const double d = 1.0 + root;
@@ -307,7 +312,7 @@ void FinAero::rollStripCoefficients(double mach, double* k1, double* k3) const
 {
     mach = std::max(0.0, mach);
     if (mach <= kSubsonicLimit) {
-        *k1 = 2 * M_PI / aeromath::beta(mach);  // eq. 3.38
+        *k1 = sectionSlope_ / aeromath::beta(mach);  // eq. 3.38 (2 pi for a thin plate)
         *k3 = 0;
         return;
     }
@@ -321,7 +326,7 @@ void FinAero::rollStripCoefficients(double mach, double* k1, double* k3) const
     }
     // Transonic: linear between the two ends.
     const double t = (mach - kSubsonicLimit) / (kSupersonicLimit - kSubsonicLimit);
-    *k1 = (1 - t) * 2 * M_PI / aeromath::beta(kSubsonicLimit) + t * kSupK1;
+    *k1 = (1 - t) * sectionSlope_ / aeromath::beta(kSubsonicLimit) + t * kSupK1;
     *k3 = t * kSupK3;
 }
 

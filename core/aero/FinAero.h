@@ -27,6 +27,7 @@
 // A fin with zero span or area contributes nothing (every coefficient is 0).
 #include "model/Assembly.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,7 @@ private:
     double refArea_ = 1, refLength_ = 1;
     double xRoot_ = 0, bodyRadius_ = 0, thickness_ = 0, cant_ = 0;
     FinCrossSection section_ = FinCrossSection::Square;
+    double sectionSlope_ = 2 * M_PI;  // 2D lift-curve slope at low speed, per rad
     double area_ = 0, span_ = 0, mac_ = 0, macLead_ = 0, macSpan_ = 0;
     double midSweep_ = 0, leSweep_ = 0, aspect_ = 0, cosMidSweep_ = 1;
     double rollS2_ = 0, rollS4_ = 0;

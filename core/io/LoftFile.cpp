@@ -1,6 +1,7 @@
 #include "io/LoftFile.h"
 
 #include "io/LoftComponents.h"
+#include "io/LoftMotor.h"
 #include "io/LoftNumbers.h"
 #include "io/LoftProperties.h"
 #include "io/LoftXmlContext.h"
@@ -150,7 +151,7 @@ std::string serializeLoft(const Design& d)
 
     if (d.rocket)
         writeLoftComponent(root, *d.rocket);
-    root.append_child("motor").append_attribute("ref") = d.motorRef.c_str();
+    writeLoftMotor(root, d.motorRef, d.motorSettings);
 
     pugi::xml_node cond = root.append_child("conditions");
     writeLoftProperties(cond, d.conditions.props);
@@ -224,11 +225,8 @@ Design parseLoft(const std::string& xml, const std::string& fileName, Warnings* 
                 d.rocket.reset(static_cast<Rocket*>(c.release()));
             }
         } else if (name == "motor") {
-            if (once(seenMotor, e)) {
-                static const char* const known[] = {"ref", nullptr};
-                ctx.warnUnknownAttributes(e, "motor", known);
-                d.motorRef = e.attribute("ref").value();
-            }
+            if (once(seenMotor, e))
+                readLoftMotor(ctx, e, d.motorRef, d.motorSettings);
         } else if (name == "conditions") {
             if (once(seenCond, e))
                 readSection(ctx, e, d.conditions.props, "conditions", [&](const pugi::xml_node& x) {

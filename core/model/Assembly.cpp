@@ -47,7 +47,8 @@ RocketGeometry buildGeometry(const Rocket& rocket)
         case ComponentType::FreeformFinSet: {
             const auto& f = static_cast<const FinSet&>(c);
             g.fins.push_back({c.name(), c.absoluteX(), f.count(), f.planform(), f.thickness(),
-                              f.cant_rad(), f.crossSection(), f.bodyRadius(), c.roughness_m()});
+                              f.cant_rad(), f.crossSection(), f.bodyRadius(), c.roughness_m(),
+                              f.liftSlope_perRad()});
             break;
         }
         case ComponentType::LaunchLug: {

@@ -35,6 +35,7 @@ struct FinGeometry {
     FinCrossSection crossSection = FinCrossSection::Square;
     double bodyRadius_m = 0;
     double roughness_m = 0;
+    double liftSlope_perRad = 0;  // the section's 2D lift-curve slope; 0: thin plate (2 pi)
 };
 
 struct Protuberance {

@@ -47,6 +47,14 @@ const std::vector<PropertySpec>& SimulationOptions::specs()
         {"constant_cd", "Constant C_D", Quantity::Ratio, 0.5, 0, 10, true, {}, ""},
         {"motor_delay", "Motor ejection delay", Quantity::Time, 0, 0, 100, false, {},
          "After burnout, for recovery set to deploy at ejection"},
+        {"drag_scale_power_off", "Power-off drag scale", Quantity::Ratio, 1, 0, 10, true, {},
+         "Multiplies the power-off C_D(Mach) table"},
+        {"drag_scale_power_on", "Power-on drag scale", Quantity::Ratio, 1, 0, 10, true, {},
+         "Multiplies the power-on C_D(Mach) table"},
+        {"drag_table_aoa", "Table C_D at angle of attack", Quantity::Choice, 0, 0, 1, false,
+         {"grow", "as_given"},
+         "grow: the table's C_D grows with angle of attack as the build-up's does; as_given: the "
+         "table's C_D at every angle"},
     };
     return s;
 }
@@ -87,7 +95,7 @@ Design::Design() : rocket(std::make_unique<Rocket>())
 
 Design::Design(const Design& o)
     : rocket(o.rocket ? o.rocket->cloneRocket() : std::make_unique<Rocket>()),
-      motorRef(o.motorRef), motor(o.motor), conditions(o.conditions), options(o.options),
+      motorRef(o.motorRef), motor(o.motor), motorSettings(o.motorSettings), conditions(o.conditions), options(o.options),
       dispersion(o.dispersion), sourcePath(o.sourcePath)
 {
 }

@@ -3,6 +3,7 @@
 // options and the Monte Carlo dispersion settings. This is what a .loft file holds
 // (docs/design-format.md) and what the UI edits. Copyable (deep) so that a simulation can run on
 // a snapshot while the user keeps editing.
+#include "model/MotorSettings.h"
 #include "model/PropertySet.h"
 #include "model/Rocket.h"
 
@@ -32,8 +33,9 @@ struct LaunchConditions {
 // Integrator and output settings and the drag model choice.
 struct SimulationOptions {
     enum Property { Rtol = 0, MaxStep, OutputInterval, MaxTime, DragModel, ConstantCd,
-                    MotorDelay, Count };
+                    MotorDelay, DragScalePowerOff, DragScalePowerOn, DragTableAoa, Count };
     enum DragModelChoice { DragBuildUp = 0, DragConstant, DragTable };
+    enum DragTableAoaChoice { TableAoaGrow = 0, TableAoaAsGiven };
     static const std::vector<PropertySpec>& specs();
     PropertySet props{&specs()};
     std::string dragTablePowerOff;  // C_D(Mach) CSV paths for DragTable (power-on optional)
@@ -67,6 +69,9 @@ struct Design {
     // digest-matched curve, a cluster folded into one motor). Wins over motorRef when set; not
     // written to .loft files (motorRef is). Immutable, shared between copies.
     std::shared_ptr<const Motor> motor;
+    // The design's own numbers for the motor (masses, dimensions, CGs, grains, thrust reshaping,
+    // propellant-mass curve), applied on top of the motor's file; see MotorSettings.h.
+    MotorSettings motorSettings;
     LaunchConditions conditions;
     SimulationOptions options;
     DispersionSettings dispersion;

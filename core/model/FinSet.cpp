@@ -82,6 +82,9 @@ std::vector<PropertySpec> finSpecs(std::vector<PropertySpec> own)
          "Rotation of each fin about its span axis; makes the rocket roll"},
         {"cross_section", "Cross section", Quantity::Choice, 0, 0, 2, false,
          {"square", "rounded", "airfoil"}, "Shape of the leading and trailing edges"},
+        {"lift_slope", "Section lift-curve slope", Quantity::Ratio, 0, 0, 20, false, {},
+         "Per radian, of the fins' airfoil at low speed (e.g. from its lift curve); 0: a thin flat "
+         "plate's 2 pi"},
     };
     for (auto& o : own)
         s.push_back(std::move(o));

@@ -30,10 +30,11 @@ void planformCrossings(const std::vector<std::pair<double, double>>& points, dou
 
 class FinSet : public Component {
 public:
-    enum Property { FinCount = CommonCount, Thickness, CantAngle, CrossSectionP, FirstOwn };
+    enum Property { FinCount = CommonCount, Thickness, CantAngle, CrossSectionP, LiftSlope, FirstOwn };
     int count() const { return static_cast<int>(prop(FinCount)); }
     double thickness() const { return prop(Thickness); }
     double cant_rad() const { return prop(CantAngle); }
+    double liftSlope_perRad() const { return prop(LiftSlope); }  // 0: flat plate
     FinCrossSection crossSection() const
     {
         return static_cast<FinCrossSection>(static_cast<int>(prop(CrossSectionP)));

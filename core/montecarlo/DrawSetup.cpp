@@ -32,6 +32,22 @@ FlightSetup setupForDraw(const Design& nominal, const FlightSetup& nominalSetup,
         s.motor.propellantMass_kg *= f.motorMassScale;
         for (double& m : s.motor.mass_kg)
             m *= f.motorMassScale;
+        if (s.motor.detail) {
+            // The design's motor model scales the same way: every mass, inertia and the curve
+            // (grains: their density, so the burn-back keeps its geometry).
+            auto d = std::make_shared<MotorDetail>(*s.motor.detail);
+            d->dryMass_kg *= f.motorMassScale;
+            d->propellantMass_kg *= f.motorMassScale;
+            if (d->dryIxx_kgm2)
+                *d->dryIxx_kgm2 *= f.motorMassScale;
+            if (d->dryIyy_kgm2)
+                *d->dryIyy_kgm2 *= f.motorMassScale;
+            if (d->grains)
+                d->grains->density_kgm3 *= f.motorMassScale;
+            for (double& m : d->curveMass_kg)
+                m *= f.motorMassScale;
+            s.motor.detail = d;
+        }
         s.motor.finalize();
     }
     // A heavier or lighter build of the same shape: mass and inertias scale together.

@@ -79,11 +79,58 @@ double Motor::impulse_ns(double t) const
     return cumulativeAt(k) + 0.5 * (t - time_s[k]) * (thrust_n[k] + thrust(t));
 }
 
+double Motor::propellantLeft(const MotorDetail& d, double t) const
+{
+    if (!d.curveTime_s.empty())
+        return interpolate(d.curveTime_s, d.curveMass_kg, t);
+    if (!mass_kg.empty() && mass_kg.size() == time_s.size()) {
+        // The file's per-point masses give the shape of the burn, scaled to the propellant.
+        const double span = mass_kg.front() - mass_kg.back();
+        return span > 0 ? d.propellantMass_kg * (interpolate(time_s, mass_kg, t) - mass_kg.back()) / span
+                        : d.propellantMass_kg;
+    }
+    const double itot = totalImpulseValue();
+    const double burnt = itot > 0 ? std::clamp(impulse_ns(t) / itot, 0.0, 1.0) : 0.0;
+    return d.propellantMass_kg * (1 - burnt);
+}
+
+MotorMassState Motor::detailedMassState(const MotorDetail& d, double t) const
+{
+    const double p = std::max(0.0, propellantLeft(d, t));
+    const double r = 0.5 * diameter_m;
+    // Solid cylinder of the motor's size for a part whose inertia is not given (see Motor.h).
+    auto cylinder = [&](double m, double* ixx, double* iyy) {
+        *ixx = 0.5 * m * r * r;
+        *iyy = m * (3 * r * r + length_m * length_m) / 12;
+    };
+    double dIxx, dIyy, pIxx, pIyy;
+    cylinder(d.dryMass_kg, &dIxx, &dIyy);
+    if (d.dryIxx_kgm2)
+        dIxx = *d.dryIxx_kgm2;
+    if (d.dryIyy_kgm2)
+        dIyy = *d.dryIyy_kgm2;
+    if (d.grains)
+        d.grains->inertia(p, &pIxx, &pIyy);
+    else
+        cylinder(p, &pIxx, &pIyy);
+    // Positions from the fore end; parallel axes about the combined CG.
+    const double xDry = length_m - d.dryCg_m, xProp = length_m - d.propellantCg_m;
+    MotorMassState s;
+    s.mass_kg = d.dryMass_kg + p;
+    s.cg_m = s.mass_kg > 0 ? (d.dryMass_kg * xDry + p * xProp) / s.mass_kg : 0.5 * length_m;
+    s.ixx_kgm2 = dIxx + pIxx;
+    s.iyy_kgm2 = dIyy + d.dryMass_kg * (xDry - s.cg_m) * (xDry - s.cg_m) + pIyy
+                 + p * (xProp - s.cg_m) * (xProp - s.cg_m);
+    return s;
+}
+
 MotorMassState Motor::massState(double t) const
 {
     MotorMassState s;
     const double burn = burnTime_s();
     const double tc = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, burn);
+    if (detail)
+        return detailedMassState(*detail, tc);
     if (!mass_kg.empty() && mass_kg.size() == time_s.size()) {
         s.mass_kg = interpolate(time_s, mass_kg, tc);
     } else {
@@ -105,6 +152,13 @@ double Motor::massFlow_kgps(double t) const
 {
     if (time_s.size() < 2 || !(t >= 0) || t > burnTime_s())
         return 0;
+    if (detail) {
+        // Central difference of the propellant left, inside the burn (the curve is piecewise
+        // linear; the step is far below any curve's point spacing).
+        const double h = 1e-6 * std::max(burnTime_s(), 1e-3);
+        const double a = std::max(0.0, t - h), b = std::min(burnTime_s(), t + h);
+        return b > a ? std::max(0.0, (propellantLeft(*detail, a) - propellantLeft(*detail, b)) / (b - a)) : 0.0;
+    }
     if (!mass_kg.empty() && mass_kg.size() == time_s.size()) {
         const std::size_t k = segmentOf(time_s, t);
         const double span = time_s[k + 1] - time_s[k];

@@ -24,9 +24,14 @@
 // because the files give no geometry of the grain; the motor's inertia is small next to the
 // rocket's, which is dominated by the parallel-axis term of its mass at its CG.
 //
+// A design may add what the file lacks (motor/MotorDetail.h: dry and propellant CG, grains, a
+// propellant-mass curve); with `detail` set, massState() and massFlow_kgps() follow that model.
+//
 // After changing any public field call finalize() again: the queries use values it precomputes.
+#include "motor/MotorDetail.h"
 #include "util/InputError.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +62,7 @@ public:
     std::vector<double> mass_kg;   // optional, total motor mass per time point
     std::vector<double> cg_m;      // optional, from the motor's fore end, per time point
     Warnings warnings;             // non-fatal issues found while reading (repaired points, ...)
+    std::shared_ptr<const MotorDetail> detail;  // optional; see MotorDetail.h
 
     // Queries; valid for any t. Outside [0, burnTime] thrust is 0 and the mass state is the end
     // (or start) value.
@@ -83,6 +89,8 @@ private:
     bool finalized() const { return cumulativeImpulse_.size() == time_s.size() && !time_s.empty(); }
     double cumulativeAt(std::size_t i) const;
     double totalImpulseValue() const;
+    double propellantLeft(const MotorDetail& d, double t) const;  // t clamped to the burn
+    MotorMassState detailedMassState(const MotorDetail& d, double t) const;
 };
 
 // The listed ejection delay to pick for a flight whose optimum delay (burnout to apogee) is

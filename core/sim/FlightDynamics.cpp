@@ -59,8 +59,10 @@ double FlightDynamics::axialCoefficient(double mach, bool burning, double buildU
     if (!cd0)
         return buildUp * s_.perturbation.cdScale;
     // A user C_D replaces the zero-alpha drag; the build-up's growth with angle of attack
-    // (techdoc 3.4.7) is kept as a ratio.
-    const double aoaFactor = buildUpCd0 > 0 ? buildUp / buildUpCd0 : 1.0;
+    // (techdoc 3.4.7) is kept as a ratio, unless the table is to be used as given at every angle
+    // (RocketPy's way: its drag curves are C_D(Mach) only).
+    const bool grow = !(s_.tableCdAsGiven && s_.dragModel == SimulationOptions::DragTable);
+    const double aoaFactor = grow && buildUpCd0 > 0 ? buildUp / buildUpCd0 : 1.0;
     return *cd0 * aoaFactor * s_.perturbation.cdScale;
 }
 

@@ -1,6 +1,7 @@
 #include "sim/FlightSetup.h"
 
 #include "motor/ResolveMotor.h"
+#include "sim/MotorSetup.h"
 #include "util/InputError.h"
 
 #include <algorithm>
@@ -44,9 +45,9 @@ std::optional<double> FlightSetup::userZeroLiftCd(double mach, bool motorBurning
     case SimulationOptions::DragConstant: return constantCd;
     case SimulationOptions::DragTable:
         if (motorBurning && dragPowerOn)
-            return dragPowerOn->at(mach);
+            return dragPowerOn->at(mach) * dragScalePowerOn;
         if (dragPowerOff)
-            return dragPowerOff->at(mach);
+            return dragPowerOff->at(mach) * dragScalePowerOff;
         return std::nullopt;
     default: return std::nullopt;
     }
@@ -118,6 +119,9 @@ FlightSetup makeFlightSetup(const Design& design, const Motor* motor, Warnings* 
         s.motor = resolveMotor(std::filesystem::exists(relative) ? relative : design.motorRef);
         s.hasMotor = true;
     }
+    // The design's own motor numbers apply to the motor it names (not to one passed in).
+    if (s.hasMotor && !motor)
+        s.motor = applyMotorSettings(std::move(s.motor), design);
     const MotorMountInfo mount = findMotorMount(rocket);
     double nozzleRadius = 0;
     if (s.hasMotor) {
@@ -153,6 +157,9 @@ FlightSetup makeFlightSetup(const Design& design, const Motor* motor, Warnings* 
         s.dragPowerOff = DragTable::fromCsv(design.resolvePath(o.dragTablePowerOff), warnings);
         if (!o.dragTablePowerOn.empty())
             s.dragPowerOn = DragTable::fromCsv(design.resolvePath(o.dragTablePowerOn), warnings);
+        s.dragScalePowerOff = o.get(SimulationOptions::DragScalePowerOff);
+        s.dragScalePowerOn = o.get(SimulationOptions::DragScalePowerOn);
+        s.tableCdAsGiven = o.get(SimulationOptions::DragTableAoa) == SimulationOptions::TableAoaAsGiven;
     }
     return s;
 }

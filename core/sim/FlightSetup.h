@@ -51,6 +51,8 @@ struct FlightSetup {
     int dragModel = SimulationOptions::DragBuildUp;
     double constantCd = 0.5;
     std::optional<DragTable> dragPowerOff, dragPowerOn;
+    double dragScalePowerOff = 1, dragScalePowerOn = 1;  // the tables' multipliers
+    bool tableCdAsGiven = false;   // true: a table's C_D at every angle of attack (no growth)
     FlightPerturbation perturbation;
     // > 0: a uniform gravity field of this strength instead of g(altitude, latitude). Used to
     // check the integrator against closed-form ballistics; designs never set it.
@@ -64,7 +66,8 @@ struct FlightSetup {
     MassProperties massAt(double t) const;
     double burnoutTime() const;
     // The zero-lift C_D the user set instead of the build-up (the constant or the power-off /
-    // power-on table at this Mach, before the perturbation's drag scale); nullopt for the build-up.
+    // power-on table at this Mach times the table's scale, before the perturbation's drag
+    // scale); nullopt for the build-up.
     std::optional<double> userZeroLiftCd(double mach, bool motorBurning) const;
 };
 

@@ -159,7 +159,50 @@ private slots:
     void writeFileIsAtomic();
     void writeFailureKeepsOldFile();
     void readMissingFileNamesIt();
+    void motorSettingsRoundTrip();
 };
+
+// The <motor> element's design numbers: read as written (SI, from the nozzle end), written back
+// only when set, byte-stable; an old file's bare <motor ref> has none; bad values are errors.
+void TestLoftFile::motorSettingsRoundTrip()
+{
+    const std::string xml =
+        "<loft version=\"1\"><motor ref=\"team.csv\">"
+        "<propellant_mass>2.475</propellant_mass><dry_mass>1.848</dry_mass>"
+        "<dry_cg>0.3</dry_cg><propellant_cg>0.35</propellant_cg><grain_count>5</grain_count>"
+        "<grain_outer_radius>0.033</grain_outer_radius><grain_inner_radius>0.015</grain_inner_radius>"
+        "<grain_height>0.12</grain_height><grain_density>1519.708</grain_density>"
+        "<burn_time>3.433</burn_time><burn_time_mode>stretch</burn_time_mode>"
+        "<total_impulse>4800</total_impulse><thrust_multiplier>0.9</thrust_multiplier>"
+        "<propellant_mass_curve>tank.csv</propellant_mass_curve></motor></loft>";
+    Warnings w;
+    const Design d = parseLoft(xml, kFile, &w);
+    QVERIFY(w.empty());
+    const MotorSettings& m = d.motorSettings;
+    QCOMPARE(d.motorRef, std::string("team.csv"));
+    QCOMPARE(*m.propellantMass_kg, 2.475);
+    QCOMPARE(*m.dryMass_kg, 1.848);
+    QVERIFY(!m.loadedMass_kg && !m.diameter_m && !m.grainSeparation_m);
+    QCOMPARE(*m.grainCount, 5);
+    QCOMPARE(*m.grainDensity_kgm3, 1519.708);
+    QVERIFY(m.burnTimeMode == MotorSettings::BurnTimeMode::Stretch);
+    QCOMPARE(m.thrustMultiplier, 0.9);
+    QCOMPARE(m.propellantMassCurve, std::string("tank.csv"));
+    const std::string once = serializeLoft(d);
+    QCOMPARE(serializeLoft(parseLoft(once, kFile)), once);
+    QVERIFY(once.find("<loaded_mass>") == std::string::npos);
+    QVERIFY(once.find("<grain_count>5</grain_count>") != std::string::npos);
+    QVERIFY(parseLoft("<loft version=\"1\"><motor ref=\"a.eng\"/></loft>", kFile).motorSettings.empty());
+    for (const char* bad : {"<grain_count>2.5</grain_count>", "<dry_mass>-1</dry_mass>",
+                            "<burn_time_mode>squeeze</burn_time_mode>", "<grain_height>0.1</grain_height>"}) {
+        try {
+            parseLoft(std::string("<loft version=\"1\">\n<motor ref=\"a.eng\">") + bad + "</motor></loft>", kFile);
+            QFAIL(bad);
+        } catch (const InputError& e) {
+            QVERIFY2(std::string(e.what()).find("test.loft:2: motor/") != std::string::npos, e.what());
+        }
+    }
+}
 
 void TestLoftFile::examplesAreCanonicalAndStable_data()
 {
