@@ -47,6 +47,9 @@ endforeach()
 file(GLOB validation_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/validation/test_*.cpp")
 foreach(src ${validation_tests})
   loft_add_test("${src}" validation loft_core)
+  # The measured flights are flown by running loft-cli on the committed designs.
+  get_filename_component(name "${src}" NAME_WE)
+  add_dependencies(${name} loft-cli)
 endforeach()
 
 if(TARGET loft_ui)

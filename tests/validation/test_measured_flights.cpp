@@ -3,30 +3,36 @@
 // inputs, the motor files and C_D(Mach) tables in ../shared/validation-inputs, and compares Loft's
 // apogee with the apogee the teams measured. Writes docs/measured-flights.md.
 //
-// Each flight is a design in tests/validation/flights/<id>.loft (rocket outline, the team's
-// measured mass, CG and inertia as rocket overrides, launch site, rail, drag model) plus the
-// motor facts below, which a .loft cannot hold: RocketPy's SolidMotor takes the propellant mass
-// from the grain geometry and a separate dry mass, and those are what the teams flew in the
-// notebooks; the motor files' own masses differ (or are absent for a CSV or a header-less RASP
-// file). Every number carries its source next to it, a notebook cell or index.rst. Nothing is
-// fitted: the atmosphere is ISA at the site elevation for every flight (the notebooks mostly fly
-// reanalysis weather of the day) with the notebook's surface wind constant with height (in the
-// designs), the teams' files are flown as recorded.
+// Each flight is a design in tests/validation/flights/<id>.loft that holds everything its flight
+// needs: rocket outline, the team's measured mass, CG and inertia as rocket overrides, the
+// notebook's motor (dry mass, propellant grains and their CG, burn-time crop or reshape) in
+// <motor>, launch site, rail, drag model. Nothing is set here: every flight is flown by running
+// `loft-cli simulate <design> --json` on the committed file, and the document prints what the CLI
+// printed. The facts below are the notebook's numbers the test checks the design against (the
+// launch mass = rocket + motor dry + grains) and the measured and RocketPy apogees, each with its
+// source, a notebook cell or index.rst. Nothing is fitted: the atmosphere is ISA at the site
+// elevation for every flight (the notebooks mostly fly reanalysis weather of the day) with the
+// notebook's surface wind constant with height (in the designs).
 //
-// Targets: every flight's apogee within 10 % of the measured one; a flight may miss only with a
-// modelling reason written next to it (FlightFacts::exemption), which the document prints.
-// The motor import is checked on every flight: the total impulse Loft reads against the
-// trapezoid integral of the file's points computed here, independently of loft_motor.
+// Targets: mean |apogee error| at most 4 %, median at most 3.5 % over all flights flown; every
+// flight within 10 %, or a modelling reason written next to it (FlightFacts::exemption). The
+// motor import is checked on every flight: the total impulse Loft reads against the trapezoid
+// integral of the file's points computed here, independently of loft_motor.
 #include "ValidationTable.h"
 #include "io/LoftFile.h"
 #include "motor/MotorFile.h"
 #include "sim/FlightSimulator.h"
+#include "sim/MotorSetup.h"
 
 #include "NearCompare.h"
 
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
 #include <QRegularExpression>
 #include <QTextStream>
 #include <QtTest>
@@ -53,6 +59,7 @@ const QString kExamples = QStringLiteral("https://raw.githubusercontent.com/Rock
 const QString kIndex = QStringLiteral("https://raw.githubusercontent.com/RocketPy-Team/RocketPy/master/docs/examples/index.rst");
 
 constexpr double kApogeeTol = 0.10;
+constexpr double kMeanTol = 0.04, kMedianTol = 0.035;
 
 // RocketPy's SolidMotor grains: `count` hollow cylinders of propellant.
 struct Grains {
@@ -73,18 +80,14 @@ struct FlightFacts {
     const char* measuredSource;
     double rocketpy_m;           // RocketPy's own simulated apogee, docs/examples/index.rst
     double rocketMass_kg;        // the notebook's rocket without motor (the .loft's override)
-    double motorDry_kg;          // the notebook's SolidMotor dry_mass
-    Grains grains;
-    double grainCentreFromNozzle_m;  // the propellant's CG ahead of the nozzle exit
+    double motorDry_kg;          // the notebook's SolidMotor dry_mass (the .loft's <dry_mass>)
+    Grains grains;               // the notebook's grains (the .loft's <grain_*>)
     double notebookSurfaceDensity;   // env.info() "Surface Air Density", kg/m3; NAN if not read
     const char* differences;     // what the notebook flies that Loft does not, in words
     const char* exemption;       // a modelling reason for missing the target; empty: none
-    // The notebook's own adjustments of the team's files, for a diagnostic flight only (the
-    // result is held to nothing): a C_D multiplier (1: none) or a scaling that makes the
-    // power-off curve read cdAt_cd at Mach cdAt_mach (0: none), and the thrust curve reshaped to
-    // a burn time and total impulse (0: none).
-    double cdFactor = 1, cdAt_mach = 0, cdAt_cd = 0;
-    double reshapeBurn_s = 0, reshapeImpulse_ns = 0;
+    // The design flies the notebook's own adjustments of the team's files (a thrust reshape, a
+    // drag factor): a diagnostic flight, held to nothing, flies the files as recorded.
+    bool adjusted = false;
 };
 
 // The facts. Notebook URLs are kExamples + notebook; "index.rst" is kIndex (its `results`
@@ -99,9 +102,6 @@ const FlightFacts kFacts[] = {
      // "grain_initial_inner_radius": (9.65 / 1000, ...), "grain_initial_height": (120 / 1000, ...);
      // SolidMotor(grain_number=6, ...)
      {6, 1707, 21.4e-3, 9.65e-3, 0.120},
-     0.42,     // SolidMotor(grains_center_of_mass_position=0.42, nozzle_position=0), nozzle to
-               // combustion chamber: 0.42 m ahead of the nozzle (valetudo.info(): "Center of Dry
-               // Mass - Center of Propellant Mass: 0.604 m" = 1.024 - 0.42)
      1.148,    // env.info(): "Surface Air Density: 1.148 kg/m³" (standard atmosphere)
      "nothing beyond the two programs' models: the notebook flies the standard atmosphere and no "
      "wind, the RASAero files unscaled (its parameters' power_off_drag and power_on_drag factor "
@@ -116,13 +116,10 @@ const FlightFacts kFacts[] = {
      // "grain_initial_inner_radius": (33.147 / 1000, ...), "grain_initial_height":
      // (152.4 / 1000, ...); SolidMotor(grain_number=3, ...)
      {3, 782.4, 85.598 / 2000, 33.147e-3, 152.4e-3},
-     0.3,      // SolidMotor(grains_center_of_mass_position=0.3, nozzle_position=0), nozzle to
-               // combustion chamber: 0.3 m ahead of the nozzle (the parameters'
-               // distance_rocket_propellant is not used by the notebook)
      1.192,    // env.info(): "Surface Air Density: 1.192 kg/m³" (ERA5)
      "ERA5 reanalysis weather of the day; the notebook's propellant (0.82 kg from the grain "
-     "geometry) is not the K828FJ file's 1.45 kg, and burn_time=2.43 s crops the file's curve, "
-     "which ends at 2.50 s",
+     "geometry) is not the K828FJ file's 1.45 kg (Loft flies the notebook's), and burn_time=2.43 s "
+     "crops the file's curve, which ends at 2.50 s (Loft crops it too)",
      ""},
     {"ndrt_2020", "NDRT 2020, Notre Dame Rocket Team (Cesaroni L1395)", "ndrt_2020_flight_sim.ipynb",
      1316.736, // notebook header: "Measured Altitude 4,320 ft or 1316.736 m"
@@ -133,13 +130,10 @@ const FlightFacts kFacts[] = {
      // "grain_initial_inner_radius": (0.015, ...), "grain_initial_height": (0.12, ...);
      // SolidMotor(grain_number=5, ...); motor_l1395.info(): "Total Propellant Mass: 2.475 kg"
      {5, 1519.708, 0.033, 0.015, 0.12},
-     0.35,     // parameters "grains_center_of_mass_position": (-0.35, ...), "nozzle_position":
-               // (0, ...), SolidMotor(coordinate_system_orientation="combustion_chamber_to_nozzle"):
-               // 0.35 m ahead of the nozzle (ndrt2020.info(): "Rocket Center of Dry Mass - Nozzle
-               // Exit: 1.937 m", "... - Center of Propellant Mass: 1.587 m")
      NAN,      // the notebook's env.info() is commented out
      "ERA5 reanalysis weather of the day (February, Michigan); burn_time=3.433 s crops the "
-     "file's last 17 ms",
+     "file's last 17 ms (Loft crops it too); the motor's dry CG is not transcribed (Loft's "
+     "fallback, the motor's middle)",
      ""},
     {"juno3", "Juno III, Projeto Jupiter, Spaceport America Cup 2023 (team motor Mandioca)",
      "juno3_flight_sim.ipynb",
@@ -151,15 +145,14 @@ const FlightFacts kFacts[] = {
      // mandioca = SolidMotor(grain_number=5, grain_density=1748.9, grain_outer_radius=0.0465,
      // grain_initial_inner_radius=0.016, grain_initial_height=0.156, grain_separation=0.006, ...)
      {5, 1748.9, 0.0465, 0.016, 0.156},
-     0.611,    // SolidMotor(nozzle_position=-1.294, grains_center_of_mass_position=-0.683), nozzle
-               // to combustion chamber: -0.683 - -1.294 = 0.611 m ahead of the nozzle
      0.965,    // env.info(): "Surface Air Density: 0.965 kg/m³" (ERA5, 306.95 K)
-     "ERA5 reanalysis weather of the day (June, New Mexico, 307 K at the surface); thrust curve "
-     "reshaped to 5.8 s and 8800 N s (Loft flies the file's 9252 N s); drag curve scaled to C_D "
-     "0.38 at Mach 0.6 (the file reads 0.368); the fins' airfoil lift curve",
+     "ERA5 reanalysis weather of the day (June, New Mexico, 307 K at the surface); the fins' "
+     "airfoil lift curve (not transcribed: Loft flies flat-plate fins). Loft flies the notebook's "
+     "reshape of the thrust curve to 5.8 s and 8800 N s (the file holds 9252 N s) and its drag "
+     "factor 0.38 / 0.368 (C_D 0.38 at Mach 0.6)",
      "",
-     1, 0.6, 0.38,  // factor = 0.38 / juno.power_off_drag(0.6)  # From CFD analysis; both drags *= factor
-     5.8, 8800},    // SolidMotor(reshape_thrust_curve=(5.8, 8800), ...)
+     true},    // SolidMotor(reshape_thrust_curve=(5.8, 8800)); factor = 0.38 /
+               // juno.power_off_drag(0.6) "From CFD analysis", both drags *= factor (juno3.loft)
     {"cavour", "Cavour, PoliTo Rocket Team, EuRoC 2023 (Cesaroni L995)", "cavour_flight_sim.ipynb",
      2789,     // notebook header: "Official recorded apogee: `2789 m`"
      "notebook header", 2818.90,  // index.rst: "Cavour (2023)": (2818.90, 2789)
@@ -168,8 +161,6 @@ const FlightFacts kFacts[] = {
      // ProL995 = SolidMotor(grain_number=3, grain_density=1653.53, grain_outer_radius=0.0325,
      // grain_initial_inner_radius=0.011375, grain_initial_height=0.13244, ...)
      {3, 1653.53, 0.0325, 0.011375, 0.13244},
-     0.19966,  // SolidMotor(grains_center_of_mass_position=0.19966000000000006, nozzle_position
-               // default 0): 0.19966 m ahead of the nozzle
      1.177,    // env.info(): "Surface Air Density: 1.177 kg/m³" (ERA5, 296.08 K)
      "ERA5 reanalysis weather of the day",
      ""},
@@ -181,7 +172,6 @@ const FlightFacts kFacts[] = {
      // ProL995 = SolidMotor(grain_number=3, grain_density=1815, grain_outer_radius=0.033,
      // grain_initial_inner_radius=0.015, grain_initial_height=0.12, ...)
      {3, 1815, 0.033, 0.015, 0.12},
-     0.243,    // SolidMotor(grains_center_of_mass_position=0.243, nozzle_position default 0)
      1.149,    // env.info(): "Surface Air Density: 1.149 kg/m³" (ERA5, 303.08 K)
      "ERA5 reanalysis weather of the day (303 K at the surface)",
      ""},
@@ -193,7 +183,6 @@ const FlightFacts kFacts[] = {
      // M1101 = SolidMotor(grain_number=4, grain_density=1363, grain_outer_radius=0.035,
      // grain_initial_inner_radius=0.01, grain_initial_height=0.16, ...)
      {4, 1363, 0.035, 0.01, 0.16},
-     0.315533, // SolidMotor(grains_center_of_mass_position=0.315533, nozzle_position=0)
      1.174,    // env.info(): "Surface Air Density: 1.174 kg/m³" (ERA5, 296.78 K)
      "ERA5 reanalysis weather of the day (297 K at the surface)",
      ""},
@@ -238,7 +227,8 @@ struct FlightRun {
     double fileProp = NAN;                          // the file's own propellant mass (0: none)
     double prop = NAN, launchMass = NAN;
     double apogee = NAN, vmax = NAN, mach = NAN, tApogee = NAN, railExit = NAN, margin = NAN;
-    double adjustedApogee = NAN;                    // with the notebook's adjustments (diagnostic)
+    double adjustedApogee = NAN;                    // the files as recorded (diagnostic)
+    double inProcessApogee = NAN;                   // makeFlightSetup + simulateFlight here
     double isaDensity = NAN;
     bool flown = false;
 };
@@ -308,75 +298,97 @@ bool fileCurve(const QString& path, double& impulse, double& burnTime)
     return true;
 }
 
+// The CLI's summary of one flight: `loft-cli simulate <design> --json`.
+bool runCli(const QString& design, FlightRun& run)
+{
+    QProcess p;
+    p.start(LOFT_CLI_PATH, {"simulate", design, "--json"});
+    if (!p.waitForFinished(120000)) {
+        run.error = "loft-cli did not finish";
+        return false;
+    }
+    const QByteArray out = p.readAllStandardOutput();
+    const QJsonObject j = QJsonDocument::fromJson(out).object();
+    if (p.exitCode() != 0 || !j.value("ok").toBool()) {
+        run.error = "loft-cli: " + QString::fromUtf8(p.readAllStandardError() + out).trimmed();
+        return false;
+    }
+    run.apogee = j.value("apogee_m").toDouble(NAN);
+    run.vmax = j.value("max_velocity_mps").toDouble(NAN);
+    run.mach = j.value("max_mach").toDouble(NAN);
+    run.tApogee = j.value("time_to_apogee_s").toDouble(NAN);
+    run.railExit = j.value("rail_exit_velocity_mps").toDouble(NAN);
+    run.margin = j.value("stability_margin_rail_exit_cal").toDouble(NAN);
+    return true;
+}
+
 FlightRun fly(const FlightFacts& f)
 {
     FlightRun run;
     run.f = &f;
     try {
         // The design must read cleanly: a warning here is a misspelt key that was ignored.
+        const QString designPath = kFlights + "/" + f.id + ".loft";
         Warnings readWarnings;
-        Design d = readLoftFile((kFlights + "/" + f.id + ".loft").toStdString(), &readWarnings);
+        const Design committed = readLoftFile(designPath.toStdString(), &readWarnings);
         for (const Warning& x : readWarnings)
             run.pathProblems << QString::fromStdString(x.text());
-        run.motorFile = sharedPath(d, d.motorRef, run.pathProblems);
-        if (d.options.dragTablePowerOff.size())
-            d.options.dragTablePowerOff = sharedPath(d, d.options.dragTablePowerOff, run.pathProblems).toStdString();
-        if (d.options.dragTablePowerOn.size())
-            d.options.dragTablePowerOn = sharedPath(d, d.options.dragTablePowerOn, run.pathProblems).toStdString();
+        // Every path the design names, re-rooted at LOFT_SHARED_DIR; `asWritten` stays true
+        // while each also resolves, as written, to the same file.
+        Design d = committed;
+        bool asWritten = true;
+        auto reroot = [&](std::string& path) {
+            if (path.empty())
+                return QString();
+            const QString shared = sharedPath(committed, path, run.pathProblems);
+            asWritten = asWritten && QFileInfo(QString::fromStdString(committed.resolvePath(path))).exists();
+            path = shared.toStdString();
+            return shared;
+        };
+        run.motorFile = reroot(d.motorRef);
+        reroot(d.options.dragTablePowerOff);
+        reroot(d.options.dragTablePowerOn);
+        reroot(d.motorSettings.propellantMassCurve);
 
         fileCurve(run.motorFile, run.fileImpulse, run.fileBurnTime);
         Warnings mw;
         const std::vector<Motor> motors = readMotorFile(run.motorFile.toStdString(), mw);
-        Motor m = motors.front();
+        const Motor& m = motors.front();
         for (const Warning& x : m.warnings)
             run.importWarnings << QString::fromStdString(x.message);
         run.loftImpulse = m.totalImpulse_ns();
         run.loftBurnTime = m.burnTime_s();
         run.fileProp = m.propellantMass_kg;
 
-        // The notebook's SolidMotor: propellant from the grains, its own dry mass, the
-        // propellant's CG where the notebook puts it (Loft's motor CG is its middle, its aft end
-        // at the mount's aft end: a motor twice the grain centre's distance from the nozzle).
-        run.prop = f.grains.mass_kg();
-        m.propellantMass_kg = run.prop;
-        m.totalMass_kg = f.motorDry_kg + run.prop;
-        m.mass_kg.clear();
-        m.cg_m.clear();
-        m.length_m = 2 * f.grainCentreFromNozzle_m;
-        if (!(m.diameter_m > 0))
-            m.diameter_m = 2 * f.grains.outerRadius_m;
-        m.finalize();
-        d.motor = std::make_shared<const Motor>(m);
-
         Warnings w;  // the teams' tables warn about their repeated rows and short Mach ranges
         const FlightSetup setup = makeFlightSetup(d, nullptr, &w);
+        run.prop = setup.motor.propellantMass_kg;
         run.launchMass = setup.massAt(0).mass_kg;
         run.isaDensity = setup.atmosphere.at(setup.siteElevation_m).density_kgm3;
-        const FlightResult r = simulateFlight(setup);
-        if (!r.ok()) {
-            run.error = QString::fromStdString(r.failureMessage);
-            return run;
-        }
-        run.flown = true;
-        run.apogee = r.apogee_m;
-        run.vmax = r.maxVelocity_mps;
-        run.mach = r.maxMach;
-        run.tApogee = r.timeToApogee_s;
-        run.railExit = r.railExitVelocity_mps;
-        run.margin = r.stabilityRailExit_cal;
 
-        if (f.cdFactor != 1 || f.cdAt_mach > 0 || f.reshapeBurn_s > 0) {
-            FlightSetup adjusted = setup;
-            FlightPerturbation& p = adjusted.perturbation;
-            p.cdScale = f.cdFactor;
-            if (f.cdAt_mach > 0 && setup.dragPowerOff)
-                p.cdScale = f.cdAt_cd / setup.dragPowerOff->at(f.cdAt_mach);
-            if (f.reshapeBurn_s > 0) {
-                // Time stretched to the burn time (impulse kept), thrust scaled to the impulse.
-                p.burnTimeScale = f.reshapeBurn_s / m.burnTime_s();
-                p.thrustScale = f.reshapeImpulse_ns / m.totalImpulse_ns();
-            }
-            const FlightResult ra = simulateFlight(adjusted);
+        // The flight: the CLI on the committed design (on a re-rooted copy only where ../shared
+        // is not beside the checkout).
+        QTemporaryDir tmp;
+        QString cliDesign = designPath;
+        if (!asWritten) {
+            cliDesign = tmp.filePath(QString(f.id) + ".loft");
+            writeLoftFile(d, cliDesign.toStdString());
+        }
+        if (!runCli(cliDesign, run))
+            return run;
+        run.flown = true;
+        // The same flight in this process must give the CLI's apogee: one code path.
+        const FlightResult r = simulateFlight(setup);
+        run.inProcessApogee = r.ok() ? r.apogee_m : NAN;
+
+        if (f.adjusted) {
+            // Diagnostic: the team's files as recorded (no reshape, no drag factor).
+            Design raw = d;
+            raw.motorSettings.burnTime_s.reset();
+            raw.motorSettings.totalImpulse_ns.reset();
+            raw.options.props.set(SimulationOptions::DragScalePowerOff, 1);
+            raw.options.props.set(SimulationOptions::DragScalePowerOn, 1);
+            const FlightResult ra = simulateFlight(makeFlightSetup(raw, nullptr, &w));
             if (ra.ok())
                 run.adjustedApogee = ra.apogee_m;
         }
@@ -433,10 +445,16 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
         if (!(std::abs(r.loftBurnTime - r.fileBurnTime) <= 1e-5))
             failures << QString("%1: burn time %2 s, the file's points give %3 s")
                             .arg(f.id).arg(r.loftBurnTime).arg(r.fileBurnTime);
-        // The design holds the notebook's rocket mass: launch mass = rocket + motor dry + grains.
-        if (!loft::test::nearRel(r.launchMass, f.rocketMass_kg + f.motorDry_kg + r.prop, 1e-9))
+        // The design holds the notebook's numbers: launch mass = rocket + motor dry + grains,
+        // the grains' mass computed here from the notebook's geometry.
+        const double notebookLaunch = f.rocketMass_kg + f.motorDry_kg + f.grains.mass_kg();
+        if (!loft::test::nearRel(r.launchMass, notebookLaunch, 1e-6))
             failures << QString("%1: launch mass %2 kg, the notebook's is %3 kg")
-                            .arg(f.id).arg(r.launchMass).arg(f.rocketMass_kg + f.motorDry_kg + r.prop);
+                            .arg(f.id).arg(r.launchMass).arg(notebookLaunch);
+        // The CLI and the library fly the same flight.
+        if (!loft::test::nearRel(r.inProcessApogee, r.apogee, 1e-8))
+            failures << QString("%1: loft-cli apogee %2 m, in process %3 m")
+                            .arg(f.id).arg(r.apogee, 0, 'f', 6).arg(r.inProcessApogee, 0, 'f', 6);
 
         const double dl = rel(r.apogee, f.measured_m), dr = rel(f.rocketpy_m, f.measured_m);
         loftAbs.push_back(std::abs(dl));
@@ -455,6 +473,16 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
                             .arg(int(100 * kApogeeTol));
     }
 
+    double meanLoft = 0, meanRp = 0;
+    for (double x : loftAbs)
+        meanLoft += x / loftAbs.size();
+    for (double x : rpAbs)
+        meanRp += x / rpAbs.size();
+    if (!(meanLoft <= kMeanTol))
+        failures << QString("mean |apogee error| %1 %, target %2 %").arg(100 * meanLoft, 0, 'f', 2).arg(100 * kMeanTol);
+    if (!(median(loftAbs) <= kMedianTol))
+        failures << QString("median |apogee error| %1 %, target %2 %").arg(100 * median(loftAbs), 0, 'f', 2).arg(100 * kMedianTol);
+
     QString doc;
     QTextStream out(&doc);
     out << "# Validation against measured flights\n\n"
@@ -467,11 +495,12 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
            "static-test CSV, and the C_D(Mach) tables, power off and on, from RASAero II, "
            "OpenRocket or CFD) and the numbers the notebook gives: the rocket's mass, CG and "
            "inertia without motor as the team measured them (rocket overrides), the motor's "
-           "propellant (from the notebook's grain geometry) and dry mass, the site elevation, the "
-           "rail length, inclination and heading. The designs are `tests/validation/flights/*.loft`; "
-           "each file and the test cite the source of every number. The motor masses are set by "
-           "the test (a `.loft` names a motor file and cannot hold them), so `loft-cli simulate` on "
-           "a design alone flies the motor file's own masses, none for a CSV, and another apogee.\n\n"
+           "dry mass, propellant grains and their CG as the notebook's SolidMotor has them (the "
+           "design's `<motor>` element), the site elevation, the rail length, inclination and "
+           "heading. The designs are `tests/validation/flights/*.loft` and hold everything their "
+           "flight needs: every flight number below is what `loft-cli simulate "
+           "tests/validation/flights/X.loft --json` prints (the test runs it on each design), and "
+           "each file cites the source of every number it holds.\n\n"
         << "The atmosphere is the ISA standard atmosphere at the site elevation for every flight, and "
            "the wind is the surface wind the notebook flies, constant with height (from its "
            "`env.info()` or, where that is not run, its Flight printout; none for the standard "
@@ -480,9 +509,11 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
            "RocketPy's apogee is shown as the reference of what a tuned-to-the-day simulation "
            "reaches, not as the target. Differences are (simulated − measured) / measured.\n\n"
         << "## Target\n\n"
-        << "Every flight's apogee within " << int(100 * kApogeeTol) << " % of the measured one "
-           "(RocketPy's own examples are up to 8–9 % off on these flights). A flight may miss it "
-           "only with a modelling reason written below; no constant is tuned to match.\n\n";
+        << "Over all flights flown, the mean |apogee error| at most " << 100 * kMeanTol
+        << " % and the median at most " << 100 * kMedianTol << " %; every flight's apogee within "
+        << int(100 * kApogeeTol) << " % of the measured one "
+           "(RocketPy's own examples are up to 8–9 % off on these flights), or a modelling reason "
+           "written below. No constant is tuned to match.\n\n";
 
     out << "| flight | measured (m) | RocketPy (m) | Loft (m) | Loft vs measured | RocketPy vs measured | within "
         << int(100 * kApogeeTol) << " % |\n"
@@ -497,6 +528,8 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
     }
     out << "\n"
         << "| | Loft vs measured | RocketPy vs measured |\n|---|---|---|\n"
+        << "| mean of the absolute differences | " << QString::asprintf("%.1f %%", 100 * meanLoft) << " | "
+        << QString::asprintf("%.1f %%", 100 * meanRp) << " |\n"
         << "| median of the absolute differences | " << QString::asprintf("%.1f %%", 100 * median(loftAbs)) << " | "
         << QString::asprintf("%.1f %%", 100 * median(rpAbs)) << " |\n"
         << "| worst | " << pct(worstLoft) << " (" << esc(worstLoftName) << ") | " << pct(worstRp) << " ("
@@ -515,7 +548,8 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
            "and Genesis notebooks print 296.08 K and 303.08 K at the surface, ISA gives 287 K at "
            "150 m), so ISA air is 2.5 to 5 % denser than the day's there (last column of the next "
            "table) and Loft's apogee sits below a same-day simulation. Where the notebook adjusts "
-           "the team's files (Juno III), the diagnostic table below flies the adjustments too.\n\n";
+           "the team's files (Juno III), Loft flies the adjustments as the notebook does, and the "
+           "diagnostic table below flies the files as recorded.\n\n";
 
     out << "## The flights\n\n"
         << "| flight | launch mass (kg) | propellant, notebook (kg) | propellant, motor file (kg) | "
@@ -528,17 +562,23 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
             << num(r.mach, 2) << " | " << num(r.tApogee, 2) << " | " << num(r.railExit, 1) << " | "
             << num(r.margin, 2) << " | " << num(r.isaDensity, 3) << " / " << num(r.f->notebookSurfaceDensity, 3)
             << " |\n";
-    out << "\n"
-        << "What each notebook flies that Loft does not (the teams' files are flown as recorded; "
-           "the notebooks' own adjustments are not applied):\n\n";
+    out << "\n";
+    // A rocket that leaves the rail with its CP ahead of its CG is flagged.
+    for (const FlightRun& r : runs)
+        if (r.margin < 0)
+            out << "**Flagged: " << esc(r.f->title) << " leaves the rail with a negative static margin ("
+                << num(r.margin, 2) << " cal at rail exit):** its CP is ahead of its CG there, so the "
+                   "flight depends on how quickly the margin recovers with speed; an apogee error on it "
+                   "says less about the model than the others'.\n\n";
+    out << "What each notebook flies that Loft does not, and what Loft takes over from it:\n\n";
     for (const FlightRun& r : runs)
         out << "- **" << esc(r.f->title) << "**: " << r.f->differences << ".\n";
     out << "\n"
-        << "Diagnostic, held to nothing: where a notebook adjusts the team's files, the same Loft "
-           "flight with the notebook's adjustments applied (drag multiplied as the notebook does, "
-           "the thrust curve stretched to its burn time and scaled to its impulse), still in ISA "
-           "air. What remains against RocketPy is then the weather and the two programs' models.\n\n"
-        << "| flight | Loft, files as recorded (m) | Loft, notebook's adjustments (m) | RocketPy (m) | measured (m) |\n"
+        << "Diagnostic, held to nothing: where a notebook adjusts the team's files (the design "
+           "flies the adjustments: the thrust curve stretched to a burn time and scaled to an "
+           "impulse, the drag tables multiplied), the same Loft flight with the team's files as "
+           "recorded, still in ISA air.\n\n"
+        << "| flight | Loft, notebook's adjustments (m) | Loft, files as recorded (m) | RocketPy (m) | measured (m) |\n"
         << "|---|---|---|---|---|\n";
     for (const FlightRun& r : runs)
         if (std::isfinite(r.adjustedApogee))
