@@ -3,6 +3,7 @@
 #include "files/DesignFiles.h"
 #include "model/FinSet.h"
 #include "motor/ResolveMotor.h"
+#include "sim/MotorSetup.h"
 #include "util/InputError.h"
 
 #include <QFileInfo>
@@ -163,6 +164,14 @@ void DesignDocument::setMotorRef(const std::string& ref)
     resolveMotor();
 }
 
+void DesignDocument::setMotor(const std::string& ref, const MotorSettings& settings)
+{
+    Batch batch(this, ChangeMotor | ChangeMass);
+    design_->motorRef = ref;
+    design_->motorSettings = settings;
+    resolveMotor();
+}
+
 void DesignDocument::setWindLevels(const std::vector<LaunchConditions::WindLevel>& levels)
 {
     Batch batch(this, ChangeConditions);
@@ -214,7 +223,7 @@ void DesignDocument::resolveMotor()
     const bool isFile = QFileInfo::exists(QString::fromStdString(relative))
                         || (hash != std::string::npos && QFileInfo::exists(QString::fromStdString(relative.substr(0, hash))));
     try {
-        motor_ = loft::resolveMotor(isFile ? relative : ref);
+        motor_ = applyMotorSettings(loft::resolveMotor(isFile ? relative : ref), *design_);
     } catch (const InputError& e) {
         motorError_ = QString::fromStdString(e.what());
     }

@@ -56,6 +56,8 @@ public:
     // when the value is outside the spec's range (commands validate before pushing).
     void setProperty(const PropertyTarget& target, int index, bool sigma, double value);
     void setMotorRef(const std::string& ref);
+    // The motor reference together with the design's own motor numbers (masses, size, ...).
+    void setMotor(const std::string& ref, const MotorSettings& settings);
     void setWindLevels(const std::vector<LaunchConditions::WindLevel>& levels);
     // Replaces the outline of the free-form fin set at `path` (SI, m). Throws InputError when
     // there is no free-form fin set there or the points are invalid (FreeformFinSet::setPoints);
@@ -82,8 +84,9 @@ public:
         DesignDocument* d_;
     };
 
-    // The motor of motorRef: nullptr when there is none or it could not be resolved
-    // (motorError() says why).
+    // The motor of motorRef with the design's motor numbers applied (sim/MotorSetup.h), as the
+    // flight flies it: nullptr when there is none or it could not be resolved (motorError() says
+    // why).
     const Motor* motor() const { return motor_ ? &*motor_ : nullptr; }
     QString motorError() const { return motorError_; }
 

@@ -52,7 +52,7 @@ ComponentPath selectedMount(const QComboBox* combo)
 }
 
 void assignMotor(DesignDocument* doc, const std::string& motorRef, const ComponentPath& mount,
-                 const QString& motorName)
+                 const QString& motorName, const MotorSettings* settings)
 {
     QUndoStack* stack = doc->undoStack();
     DesignDocument::ChangeBatch batch(doc);
@@ -68,7 +68,9 @@ void assignMotor(DesignDocument* doc, const std::string& motorRef, const Compone
                                                    false, want ? 1.0 : 0.0));
         }
     }
-    stack->push(new SetMotorCommand(doc, motorRef));
+    // The design's motor numbers describe the motor they were entered for: a new motor starts
+    // from its own file unless the caller gives numbers for it.
+    stack->push(new SetMotorCommand(doc, motorRef, settings ? *settings : MotorSettings{}));
     stack->endMacro();
 }
 

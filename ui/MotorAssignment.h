@@ -19,8 +19,9 @@ std::vector<const Component*> motorMountCandidates(const Rocket& rocket);
 bool fillMountCombo(QComboBox* combo, const Rocket& rocket);
 ComponentPath selectedMount(const QComboBox* combo);
 
-// Pushes the macro "Assign motor X to <mount>".
+// Pushes the macro "Assign motor X to <mount>". The design's own motor numbers (they describe the
+// previous motor) are replaced by `settings`, or cleared when none are given, in the same step.
 void assignMotor(DesignDocument* doc, const std::string& motorRef, const ComponentPath& mount,
-                 const QString& motorName);
+                 const QString& motorName, const MotorSettings* settings = nullptr);
 
 } // namespace loft::ui

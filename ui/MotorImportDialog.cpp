@@ -2,13 +2,19 @@
 
 #include "MotorAssignment.h"
 #include "MotorPreview.h"
+#include "MotorSummaryView.h"
+#include "QuantityField.h"
+#include "UnitSystem.h"
 #include "motor/MotorFile.h"
+#include "motor/MotorLibrary.h"
+#include "sim/MotorSetup.h"
 #include "util/InputError.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -53,6 +59,41 @@ MotorImportDialog::MotorImportDialog(DesignDocument* doc, QWidget* parent) : QDi
     warningsView_->setMaximumHeight(70);
     warningsView_->hide();
 
+    // The numbers a curve may lack; the design keeps what the user enters.
+    auto* lacks = new QGroupBox(tr("Masses and size (the file's where it has them; enter what it lacks)"), this);
+    auto* lacksForm = new QFormLayout(lacks);
+    const UnitSystem& units = UnitSystem::instance();
+    const struct { const char* key; QString label; Quantity q; } specs[] = {
+        {"propellant_mass", tr("Propellant mass"), Quantity::Mass},
+        {"loaded_mass", tr("Loaded mass"), Quantity::Mass},
+        {"diameter", tr("Diameter"), Quantity::Length},
+        {"length", tr("Length"), Quantity::Length},
+    };
+    for (const auto& sp : specs) {
+        auto* f = new QuantityField(lacks);
+        f->setUnit(units.unit(sp.q));
+        f->setValidator([](double si) { return si > 0 ? QString() : tr("must be greater than 0"); });
+        const QString key = QString::fromLatin1(sp.key);
+        connect(f, &QuantityField::committed, this, [this, key](double si) {
+            if (key == "propellant_mass") {
+                settings_.propellantMass_kg = si;
+                settings_.propellantMassEstimated = false;  // the user's number now
+            } else if (key == "loaded_mass") {
+                settings_.loadedMass_kg = si;
+            } else if (key == "diameter") {
+                settings_.diameter_m = si;
+            } else {
+                settings_.length_m = si;
+            }
+            updateFlown();
+        });
+        lacksForm->addRow(sp.label, f);
+        fields_.append({key, f});
+    }
+    estimate_ = new QLabel(lacks);
+    estimate_->setWordWrap(true);
+    lacksForm->addRow(estimate_);
+
     mount_ = new QComboBox(this);
     auto* mountRow = new QFormLayout;
     mountRow->addRow(tr("Motor mount"), mount_);
@@ -67,6 +108,7 @@ MotorImportDialog::MotorImportDialog(DesignDocument* doc, QWidget* parent) : QDi
     l->addWidget(split, 1);
     l->addWidget(error_);
     l->addWidget(warningsView_);
+    l->addWidget(lacks);
     l->addLayout(mountRow);
     l->addWidget(buttons_);
 
@@ -154,19 +196,87 @@ std::string MotorImportDialog::motorRef() const
     return ids.size() == 1 ? p : p + "#" + m->designation;
 }
 
+QuantityField* MotorImportDialog::field(const QString& key) const
+{
+    for (const auto& f : fields_)
+        if (f.first == key)
+            return f.second;
+    return nullptr;
+}
+
+QString MotorImportDialog::estimateNote() const
+{
+    return estimate_->text();
+}
+
 void MotorImportDialog::showSelected()
 {
+    startSettings();
+    updateFlown();
+}
+
+void MotorImportDialog::startSettings()
+{
+    settings_ = MotorSettings{};
+    estimate_->clear();
     const Motor* m = selectedMotor();
-    preview_->setMotor(m);
-    buttons_->button(QDialogButtonBox::Ok)->setEnabled(m && mount_->count() > 0);
+    for (const auto& f : fields_)
+        f.second->setEnabled(m != nullptr);
+    if (!m)
+        return;
+    field("propellant_mass")->setValue(m->propellantMass_kg);
+    field("loaded_mass")->setValue(m->totalMass_kg);
+    field("diameter")->setValue(m->diameter_m);
+    field("length")->setValue(m->length_m);
+    if (m->propellantMass_kg > 0)
+        return;
+    // A starting value, never silently a fact: the median Isp of the library's motors.
+    const double isp = MotorLibrary::bundled().medianSpecificImpulse_s();
+    if (!(isp > 0)) {
+        estimate_->setText(tr("The file gives no propellant mass: enter it (the motor library is empty, "
+                              "so no estimate can be offered)."));
+        return;
+    }
+    const double estimate = m->totalImpulse_ns() / (isp * kIspGravity_mps2);
+    settings_.propellantMass_kg = estimate;
+    settings_.propellantMassEstimated = true;
+    field("propellant_mass")->setValue(estimate);
+    estimate_->setText(tr("The file gives no propellant mass. %1 is an estimate: the total impulse "
+                          "%2 N\u00b7s at a typical specific impulse of %3 s (the median of the "
+                          "bundled motors). Replace it with the real mass if you know it; the "
+                          "design marks it as an estimate until then.")
+                           .arg(UnitSystem::instance().format(estimate, Quantity::Mass))
+                           .arg(m->totalImpulse_ns(), 0, 'f', 1)
+                           .arg(isp, 0, 'f', 1));
+}
+
+void MotorImportDialog::updateFlown()
+{
+    const Motor* m = selectedMotor();
+    flown_.reset();
+    if (m) {
+        Design d;  // only its motor numbers matter here
+        d.motorSettings = settings_;
+        try {
+            flown_ = applyMotorSettings(*m, d);
+            if (errorText().startsWith(tr("The numbers")))
+                error_->hide();
+        } catch (const InputError& e) {
+            error_->setText(tr("The numbers do not fit together: %1").arg(QString::fromStdString(e.what())));
+            error_->show();
+        }
+    }
+    preview_->setMotor(flownMotor());
+    summary()->setMotor(flownMotor(), &settings_);
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(flown_ && mount_->count() > 0);
 }
 
 void MotorImportDialog::accept()
 {
     const Motor* m = selectedMotor();
-    if (!m || mount_->count() == 0)
+    if (!m || !flown_ || mount_->count() == 0)
         return;
-    assignMotor(doc_, motorRef(), selectedMount(mount_), QString::fromStdString(m->designation));
+    assignMotor(doc_, motorRef(), selectedMount(mount_), QString::fromStdString(m->designation), &settings_);
     QDialog::accept();
 }
 

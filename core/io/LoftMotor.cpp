@@ -80,6 +80,15 @@ void readLoftMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, std::
                 s.*k.field = number(ctx, e, k.min, k.max, k.minExclusive, k.unit);
                 done = true;
             }
+        if (name == "propellant_mass") {
+            // source="estimate": a starting value the user has not replaced by a measured one.
+            const std::string source = e.attribute("source").value();
+            static const char* const known[] = {"source", nullptr};
+            ctx.warnUnknownAttributes(e, "motor/propellant_mass", known);
+            if (!source.empty() && source != "estimate")
+                ctx.warn(e, "motor/propellant_mass", "source '" + source + "' is not 'estimate'; ignored");
+            s.propellantMassEstimated = source == "estimate";
+        }
         if (done)
             continue;
         if (name == "grain_count") {
@@ -123,8 +132,11 @@ void writeLoftMotor(pugi::xml_node parent, const std::string& ref, const MotorSe
     for (const NumberKey& k : kNumbers) {
         if (std::string(k.key) == "grain_outer_radius" && s.grainCount)
             put("grain_count", std::to_string(*s.grainCount));
-        if (const std::optional<double>& v = s.*k.field)
+        if (const std::optional<double>& v = s.*k.field) {
             put(k.key, formatLoftNumber(*v));
+            if (k.field == &MotorSettings::propellantMass_kg && s.propellantMassEstimated)
+                m.last_child().append_attribute("source") = "estimate";
+        }
         if (std::string(k.key) == "burn_time" && s.burnTime_s)
             put("burn_time_mode", kModes[static_cast<int>(s.burnTimeMode)]);
     }

@@ -14,6 +14,9 @@ namespace loft {
 
 struct MotorSettings {
     std::optional<double> propellantMass_kg, loadedMass_kg, dryMass_kg;
+    // The propellant mass is an estimate (from the impulse and a typical specific impulse), not a
+    // measured or published number: kept so that every view can say so.
+    bool propellantMassEstimated = false;
     std::optional<double> diameter_m, length_m;
     std::optional<double> dryCg_m, propellantCg_m;        // from the nozzle end
     std::optional<double> dryIxx_kgm2, dryIyy_kgm2;       // about the dry CG

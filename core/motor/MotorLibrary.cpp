@@ -281,6 +281,19 @@ const Motor* MotorLibrary::find(const std::string& query, const std::string& dig
     return findByDigest(digestPrefix);
 }
 
+double MotorLibrary::medianSpecificImpulse_s() const
+{
+    std::vector<double> isp;
+    for (const Motor& m : motors_)
+        if (m.propellantMass_kg > 0)
+            isp.push_back(m.totalImpulse_ns() / (m.propellantMass_kg * kIspGravity_mps2));
+    if (isp.empty())
+        return 0;
+    std::sort(isp.begin(), isp.end());
+    const std::size_t n = isp.size();
+    return n % 2 ? isp[n / 2] : 0.5 * (isp[n / 2 - 1] + isp[n / 2]);
+}
+
 std::vector<const Motor*> MotorLibrary::closest(const std::string& queryText, std::size_t count) const
 {
     const Query q = parseQuery(queryText);

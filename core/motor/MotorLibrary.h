@@ -20,6 +20,10 @@
 
 namespace loft {
 
+// Standard gravity g0, the convention of specific impulse Isp = I / (m g0) (the ISA value,
+// atmosphere/IsaProfile.h, which motor/ does not depend on).
+constexpr double kIspGravity_mps2 = 9.80665;
+
 class MotorLibrary {
 public:
     // The motors shipped with Loft, loaded once (thread-safe) from the first existing of
@@ -46,6 +50,10 @@ public:
     // Up to `count` motors whose designation or common name is closest to the query's
     // (edit distance), for "did you mean" messages.
     std::vector<const Motor*> closest(const std::string& query, std::size_t count = 5) const;
+    // The median specific impulse I_total / (m_propellant g0) of the library's motors that state
+    // a propellant mass, s; 0 when none does. A typical value to estimate the propellant of a
+    // thrust curve that has no masses (the estimate is labelled as such where it is shown).
+    double medianSpecificImpulse_s() const;
 
     const Warnings& warnings() const { return warnings_; }
     const std::string& sourcePath() const { return sourcePath_; }  // what bundled() loaded

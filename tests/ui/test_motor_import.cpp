@@ -5,15 +5,22 @@
 #include "MotorBrowser.h"
 #include "MotorImportDialog.h"
 #include "MotorSummaryView.h"
+#include "QuantityField.h"
+#include "io/LoftFile.h"
+#include "motor/MotorLibrary.h"
 #include "ThrustCurveChart.h"
+#include "NearCompare.h"
 #include "UiTestSupport.h"
 #include "model/BodyTube.h"
 
 #include <QComboBox>
 #include <QFile>
+#include <QLabel>
 #include <QLineEdit>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <algorithm>
 
 using namespace loft;
 using namespace loft::ui;
@@ -44,12 +51,102 @@ QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArra
     f.write(text);
     return p;
 }
+// A team's static-test CSV: the same 50 N*s triangle, no masses, no size.
+const char* kStaticTest = "time,thrust\n0,0\n0.5,100\n1.0,0\n";
+
+void typeAndCommit(QuantityField* f, const QString& text)
+{
+    QLineEdit* e = f->lineEdit();
+    e->setFocus();
+    e->selectAll();
+    QTest::keyClicks(e, text);
+    QTest::keyClick(e, Qt::Key_Return);
+}
 } // namespace
 
 class TestMotorImport : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() { uitest::isolateSettings(); }
+
+    // A CSV lacks masses and size: the dialog offers the propellant estimate I / (Isp g0) with the
+    // library's median Isp (computed here from the library's own impulse and propellant numbers),
+    // labelled as an estimate; what the user enters becomes the design's, and the summary says
+    // where each number came from; the design keeps the numbers through save and undo.
+    void csvAsksForWhatItLacks()
+    {
+        QTemporaryDir dir;
+        const QString path = writeFile(dir, "static_test.csv", kStaticTest);
+        DesignDocument doc;
+        doc.resetDesign(uitest::finlessRocket(), QString());
+        MotorImportDialog dialog(&doc);
+        QVERIFY(dialog.loadFile(path));
+        std::vector<double> isp;
+        for (const Motor& m : MotorLibrary::bundled().motors())
+            if (m.propellantMass_kg > 0)
+                isp.push_back(m.totalImpulse_ns() / (m.propellantMass_kg * 9.80665));
+        QVERIFY(!isp.empty());
+        std::sort(isp.begin(), isp.end());
+        const double median = isp.size() % 2 ? isp[isp.size() / 2]
+                                             : 0.5 * (isp[isp.size() / 2 - 1] + isp[isp.size() / 2]);
+        const double estimate = 50.0 / (median * 9.80665);
+        QVERIFY(dialog.settings().propellantMassEstimated);
+        QCOMPARE(*dialog.settings().propellantMass_kg, estimate);
+        QVERIFY(dialog.estimateNote().contains("estimate"));
+        QCOMPARE(dialog.summary()->source("propellant_mass"), QString("estimate"));
+        QCOMPARE(dialog.summary()->source("total_impulse"), QString("file"));
+        QCOMPARE(dialog.summary()->source("size"), QString());  // unknown
+
+        // The estimate is about 27 g (50 N s at some 190 s); a 40 g loaded motor holds it.
+        QVERIFY(estimate > 0.015 && estimate < 0.04);
+        typeAndCommit(dialog.field("loaded_mass"), "40");   // grams in the metric display
+        QCOMPARE(*dialog.settings().loadedMass_kg, 0.04);
+        QCOMPARE(dialog.summary()->source("total_mass"), QString("design"));
+        typeAndCommit(dialog.field("propellant_mass"), "25");
+        QVERIFY(!dialog.settings().propellantMassEstimated);
+        QCOMPARE(dialog.summary()->source("propellant_mass"), QString("design"));
+        // 40 g loaded with 25 g of propellant: a 15 g case.
+        QVERIFY(dialog.flownMotor());
+        LOFT_COMPARE_REL(dialog.flownMotor()->totalMass_kg, 0.04, 1e-12);
+        LOFT_COMPARE_REL(dialog.flownMotor()->massState(1.0).mass_kg, 0.015, 1e-9);
+        // A propellant heavier than the loaded motor is refused with the reason, and no motor.
+        typeAndCommit(dialog.field("propellant_mass"), "50");
+        QVERIFY(!dialog.flownMotor());
+        QVERIFY2(dialog.errorText().contains("motor/"), qPrintable(dialog.errorText()));
+        typeAndCommit(dialog.field("propellant_mass"), "25");
+        QVERIFY(dialog.flownMotor() && dialog.errorText().isEmpty());
+        typeAndCommit(dialog.field("diameter"), "29");        // mm
+        QCOMPARE(dialog.summary()->source("size"), QString("design"));
+
+        dialog.accept();
+        const MotorSettings& kept = doc.design().motorSettings;
+        QCOMPARE(*kept.propellantMass_kg, 0.025);
+        QCOMPARE(*kept.loadedMass_kg, 0.04);
+        QCOMPARE(*kept.diameter_m, 0.029);
+        QVERIFY(doc.motor());
+        LOFT_COMPARE_REL(doc.motor()->propellantMass_kg, 0.025, 1e-12);
+        const std::string saved = serializeLoft(doc.design());
+        QVERIFY(saved.find("<propellant_mass>0.025</propellant_mass>") != std::string::npos);
+        QVERIFY(saved.find("<loaded_mass>0.04</loaded_mass>") != std::string::npos);
+        doc.undoStack()->undo();
+        QVERIFY(doc.design().motorSettings.empty());
+    }
+
+    // Accepting the estimate as it is: the saved design says it is one.
+    void estimateIsKeptAsEstimate()
+    {
+        QTemporaryDir dir;
+        const QString path = writeFile(dir, "static_test.csv", kStaticTest);
+        DesignDocument doc;
+        doc.resetDesign(uitest::finlessRocket(), QString());
+        MotorImportDialog dialog(&doc);
+        QVERIFY(dialog.loadFile(path));
+        dialog.accept();
+        QVERIFY(doc.design().motorSettings.propellantMassEstimated);
+        const std::string saved = serializeLoft(doc.design());
+        QVERIFY(saved.find("source=\"estimate\"") != std::string::npos);
+        QVERIFY(parseLoft(saved, "t.loft").motorSettings.propellantMassEstimated);
+    }
 
     void importAssignsMotor()
     {

@@ -12,14 +12,29 @@ SetMotorCommand::SetMotorCommand(DesignDocument* doc, const std::string& motorRe
                              : QObject::tr("Set motor %1").arg(shown.contains('/') ? QFileInfo(shown).fileName() : shown));
 }
 
+SetMotorCommand::SetMotorCommand(DesignDocument* doc, const std::string& motorRef, const MotorSettings& settings,
+                                 QUndoCommand* parent)
+    : SetMotorCommand(doc, motorRef, parent)
+{
+    oldSettings_ = doc->design().motorSettings;
+    newSettings_ = settings;
+    withSettings_ = true;
+}
+
 void SetMotorCommand::redo()
 {
-    doc_->setMotorRef(new_);
+    if (withSettings_)
+        doc_->setMotor(new_, newSettings_);
+    else
+        doc_->setMotorRef(new_);
 }
 
 void SetMotorCommand::undo()
 {
-    doc_->setMotorRef(old_);
+    if (withSettings_)
+        doc_->setMotor(old_, oldSettings_);
+    else
+        doc_->setMotorRef(old_);
 }
 
 } // namespace loft::ui
