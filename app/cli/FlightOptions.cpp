@@ -18,6 +18,7 @@ const std::set<std::string>& flightValueOptions()
 const char* flightOptionsHelp()
 {
     return "  --motor MFR:DESIGNATION|FILE  motor from the bundled library or a thrust-curve file\n"
+           "                                (the design's own motor numbers are then not applied)\n"
            "  --rail-length M               rail length\n"
            "  --rail-angle DEG              rail inclination from vertical\n"
            "  --rail-azimuth DEG            direction the rail leans toward (from north, clockwise)\n"
@@ -50,8 +51,11 @@ Design loadDesignWithOverrides(const Args& args, std::ostream& err)
 
     constexpr double deg = M_PI / 180;
     PropertySet& c = d.conditions.props;
-    if (auto v = args.value("motor"))
+    if (auto v = args.value("motor")) {
         d.motorRef = *v;
+        // The design's motor numbers (grains, masses, reshaping) describe its own motor.
+        d.motorSettings = MotorSettings{};
+    }
     if (auto v = args.number("rail-length"))
         setChecked(c, LaunchConditions::RailLength, *v, "rail-length");
     if (auto v = args.number("rail-angle"))

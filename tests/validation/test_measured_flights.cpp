@@ -195,12 +195,14 @@ struct LeftOut {
 };
 const LeftOut kLeftOut[] = {
     {"Halcyon (Aerospace Team Graz, 2023)",
-     "hybrid motor (HybridMotor with an N2O tank drained at its own rate): Loft's motor burns its "
-     "propellant in proportion to the impulse delivered, and has no liquid oxidiser tank"},
+     "hybrid motor (HybridMotor with an N2O tank drained at its own rate). A design can now carry "
+     "such a motor's propellant-mass curve (`<propellant_mass_curve>`), but the notebook's tank, "
+     "flow and grain cells that give it were not transcribed in this pass, and no number is taken "
+     "from anywhere else"},
     {"Defiance Mk IV (2024)",
      "hybrid motor as well (RocketPy tests/acceptance/test_defiance_rocket.py: HybridMotor, 17 kg "
-     "of N2O drained in 6.5 s while the thrust lasts 11.7 s): a mass that changes differently "
-     "from the impulse, which Loft's motor cannot express"},
+     "of N2O drained in 6.5 s while the thrust lasts 11.7 s): expressible now as a propellant-mass "
+     "curve, not transcribed in this pass for the same reason"},
     {"Prometheus (2022)",
      "../shared holds only its motor file; the notebook defines its drag table inline and flies a "
      "GenericMotor whose masses and geometry were not read in this pass, and RocketPy itself flies "
@@ -209,12 +211,12 @@ const LeftOut kLeftOut[] = {
      "their motor and drag files are in ../shared, but the notebooks' SolidMotor, Rocket, add_* and "
      "Flight cells (motor masses and grain geometry, rocket mass, inertia, CG, outline, rail) are "
      "still unread: the notebooks are 0.36 to 1.25 million characters, mostly embedded plots, and "
-     "have to be paged through without a text search; no number is taken from anywhere else. Read "
-     "so far, Andromeda (Aristotle Space and Aeronautics Team, EuRoC 2022; not in index.rst): "
-     "header \"Official recorded apogee: `3443 m`\", \"Simulated apogee: `3614.95 m`\" (from the "
-     "team's flight card), env.info() \"Launch Site Surface Elevation: 160.0 m\", \"Surface Wind "
-     "Speed: 1.55 m/s\", \"Surface Wind Direction: 309.52°\", \"Surface Wind Heading: 129.52°\", "
-     "\"Surface Air Density: 1.166 kg/m³\""},
+     "their code cells lie past the part a text search covers, so they have to be paged through; "
+     "no number is taken from anywhere else. Read so far, Andromeda (Aristotle Space and "
+     "Aeronautics Team, EuRoC 2022; not in index.rst): header \"Official recorded apogee: `3443 m`\", "
+     "\"Simulated apogee: `3614.95 m`\" (from the team's flight card), env.info() \"Launch Site "
+     "Surface Elevation: 160.0 m\", \"Surface Wind Speed: 1.55 m/s\", \"Surface Wind Direction: "
+     "309.52°\", \"Surface Wind Heading: 129.52°\", \"Surface Air Density: 1.166 kg/m³\""},
 };
 
 struct FlightRun {
