@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
+#include <QRegularExpression>
 
 #include <cmath>
 
@@ -35,11 +36,6 @@ void QuantityField::setUnit(const DisplayUnit& unit, bool sigma)
     showValue();
 }
 
-double QuantityField::toSi(double shown) const
-{
-    return sigma_ ? unit_.sigmaFromDisplay(shown) : unit_.fromDisplay(shown);
-}
-
 void QuantityField::setValue(double si)
 {
     if (dirty_)
@@ -58,47 +54,60 @@ void QuantityField::showValue()
     setError({});
 }
 
-bool QuantityField::parse(const QString& text, double* out)
+QString QuantityField::parse(const QString& text, const DisplayUnit& unit, bool sigma, double* si)
 {
-    QString t = text.trimmed();
-    // Drop a trailing unit the user may type along ("12 mm").
-    int end = 0;
-    while (end < t.size() && (t[end].isDigit() || QStringLiteral("+-.,eE").contains(t[end])))
-        ++end;
-    const QString rest = t.mid(end).trimmed();
-    t = t.left(end);
-    if (!rest.isEmpty() && !rest.at(0).isLetter() && rest.at(0) != QChar(0xb0))
-        return false;
-    if (!t.contains('.') && t.count(',') == 1)
-        t.replace(',', '.');
+    // A number (point or comma as decimal separator, optional exponent), then an optional unit.
+    static const QRegularExpression re(QStringLiteral("^\\s*([+-]?(?:\\d+(?:[.,]\\d*)?|[.,]\\d+)(?:[eE][+-]?\\d+)?)\\s*(.*?)\\s*$"));
+    const QRegularExpressionMatch m = re.match(text);
+    if (!m.hasMatch())
+        return tr("not a number");
+    QString number = m.captured(1);
+    number.replace(',', '.');
     bool ok = false;
-    const double v = QLocale::c().toDouble(t, &ok);
-    if (!ok || !std::isfinite(v))
-        return false;
-    *out = v;
-    return true;
+    const double shown = QLocale::c().toDouble(number, &ok);
+    if (!ok || !std::isfinite(shown))
+        return tr("not a number");
+    DisplayUnit typed = unit;
+    const QString symbol = m.captured(2);
+    if (!symbol.isEmpty() && !UnitSystem::findTypedUnit(unit.quantity, symbol, &typed)) {
+        const QString dimension = UnitSystem::quantityName(unit.quantity);
+        if (dimension.isEmpty())
+            return tr("'%1': this value has no unit").arg(symbol);
+        QStringList known;
+        for (const DisplayUnit& u : UnitSystem::typedUnits(unit.quantity))
+            known << u.symbol;
+        return tr("'%1' is not a unit of %2 (%3)").arg(symbol, dimension, known.join(", "));
+    }
+    const double v = sigma ? typed.sigmaFromDisplay(shown) : typed.fromDisplay(shown);
+    if (!std::isfinite(v))
+        return tr("not a number");
+    *si = v;
+    return {};
 }
 
 void QuantityField::onEdited()
 {
     dirty_ = true;
-    double shown = 0;
-    if (!parse(edit_->text(), &shown)) {
-        setError(tr("not a number"));
+    double si = 0;
+    const QString why = parse(edit_->text(), unit_, sigma_, &si);
+    if (!why.isEmpty()) {
+        setError(why);
         return;
     }
-    setError(validator_ ? validator_(toSi(shown)) : QString());
+    setError(validator_ ? validator_(si) : QString());
 }
 
 void QuantityField::commit()
 {
     if (!dirty_)
         return;
-    double shown = 0;
-    if (!parse(edit_->text(), &shown) || !error_.isEmpty())
+    double si = 0;
+    if (!parse(edit_->text(), unit_, sigma_, &si).isEmpty() || !error_.isEmpty())
         return;  // stays red with its message until corrected or Escape
     dirty_ = false;
-    value_ = toSi(shown);
+    value_ = si;
+    // A value typed in another unit is shown back in the field's own.
+    showValue();
     emit committed(value_);
 }
 

@@ -2,7 +2,10 @@
 // A text field for one physical value, shown in the current display unit with the unit beside
 // it. Validation is immediate: while typing, a value the validator rejects turns the field red
 // and errorChanged() carries the reason; Enter or leaving the field commits a valid value
-// (committed(), in SI), Escape restores the last committed one. Accepts a decimal point or comma.
+// (committed(), in SI), Escape restores the last committed one. Accepts a decimal point or comma,
+// and a number followed by any unit of the field's dimension ("3 in" in a mm field stores
+// 76.2 mm); a unit of another dimension or an unknown one is refused with a message, never
+// dropped. With no unit the number is in the unit shown beside the field.
 #include "UnitSystem.h"
 
 #include <QWidget>
@@ -30,8 +33,11 @@ public:
     QString error() const { return error_; }
     QLineEdit* lineEdit() const { return edit_; }
 
-    // Parses display text ("12.5", "12,5", "12.5 mm") into a display-unit number.
-    static bool parse(const QString& text, double* out);
+    // Parses typed text into SI: "12.5", "12,5" (in `unit`), "12.5 mm", "3in", "2 ft" (in the
+    // unit named, of `unit`'s quantity). `sigma`: a standard deviation (no temperature offset).
+    // Returns "" and sets *si, or the reason the text is refused ("not a number", "'kg' is not a
+    // unit of length (mm, cm, m, km, in, ...)").
+    static QString parse(const QString& text, const DisplayUnit& unit, bool sigma, double* si);
 
 signals:
     void committed(double si);
@@ -45,7 +51,6 @@ private:
     void commit();
     void showValue();
     void setError(const QString& e);
-    double toSi(double shown) const;
 
     QLineEdit* edit_;
     QLabel* unitLabel_;

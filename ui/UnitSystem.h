@@ -13,6 +13,8 @@
 #include <QObject>
 #include <QString>
 
+#include <vector>
+
 namespace loft::ui {
 
 enum class LengthScale { Part, Distance };
@@ -22,6 +24,7 @@ struct DisplayUnit {
     double factor = 1;    // display per SI
     double offset = 0;    // added after scaling (temperatures only)
     int decimals = 3;     // digits shown after the point
+    Quantity quantity = Quantity::Ratio;  // the dimension (which other units a field accepts)
     double toDisplay(double si) const { return si * factor + offset; }
     double fromDisplay(double shown) const { return (shown - offset) / factor; }
     double sigmaToDisplay(double si) const { return si * factor; }
@@ -45,14 +48,28 @@ public:
     // Distances (keys naming a rail, an elevation or an altitude) versus part dimensions.
     static LengthScale lengthScale(const PropertySpec& spec);
 
-    // Convenience formatting: "123.4 mm".
+    // Convenience formatting: "123.4 mm", with a non-breaking space so that a wrapped label
+    // never splits number and unit.
     QString format(double si, Quantity q, LengthScale scale = LengthScale::Part) const;
+
+    // Every unit a value of quantity `q` may be typed in, whatever the system: lengths mm, cm,
+    // m, km, in ("), ft ('), yd, mi; masses mg, g, kg, oz, lb; angles deg (°), rad; times ms, s,
+    // min; speeds m/s, km/h, ft/s, mph, kn; temperatures °C, °F, K; pressures Pa, hPa, kPa, mbar,
+    // bar, psi, inHg, atm; densities, surface densities and inertias in their metric and
+    // imperial forms. Dimensionless quantities have none.
+    static std::vector<DisplayUnit> typedUnits(Quantity q);
+    // The unit a typed symbol names for quantity `q` (case-insensitive; "kg/m3" = "kg/m³",
+    // "lb in2" = "lb·in²"); false if it names none.
+    static bool findTypedUnit(Quantity q, const QString& symbol, DisplayUnit* out);
+    // "length", "mass", ... for messages; "" for dimensionless quantities.
+    static QString quantityName(Quantity q);
 
 signals:
     void changed();
 
 private:
     explicit UnitSystem(QObject* parent = nullptr);
+    DisplayUnit systemUnit(Quantity q, LengthScale scale) const;
     System system_ = Metric;
 };
 

@@ -79,13 +79,11 @@ void WindLevelsTable::commitTable()
         double v[3];
         for (int c = 0; c < 3; ++c) {
             const QTableWidgetItem* item = table_->item(r, c);
-            double shown = 0;
-            if (!item || !QuantityField::parse(item->text(), &shown) || (c < 2 && shown < 0)) {
+            if (!item || !QuantityField::parse(item->text(), units[c], false, &v[c]).isEmpty() || (c < 2 && v[c] < 0)) {
                 // Not a valid number: show the stored table again rather than store a guess.
                 refresh();
                 return;
             }
-            v[c] = units[c].fromDisplay(shown);
         }
         levels.push_back({v[0], v[1], v[2]});
     }

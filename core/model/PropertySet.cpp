@@ -42,6 +42,12 @@ static std::string formatInFileUnit(double si, Quantity q)
 
 std::string PropertySet::validate(int index, double value) const
 {
+    return validate(index, value, nullptr);
+}
+
+std::string PropertySet::validate(int index, double value,
+                                  const std::function<std::string(double si)>& formatBound) const
+{
     const PropertySpec& s = (*specs_)[static_cast<size_t>(index)];
     if (!std::isfinite(value))
         return "must be a finite number";
@@ -56,9 +62,9 @@ std::string PropertySet::validate(int index, double value) const
         return "must be a whole number";
     if (s.minExclusive ? !(value > s.min) : !(value >= s.min))
         return std::string("must be ") + (s.minExclusive ? "greater than " : "at least ")
-               + formatInFileUnit(s.min, s.quantity);
+               + (formatBound ? formatBound(s.min) : formatInFileUnit(s.min, s.quantity));
     if (value > s.max)
-        return "must be at most " + formatInFileUnit(s.max, s.quantity);
+        return "must be at most " + (formatBound ? formatBound(s.max) : formatInFileUnit(s.max, s.quantity));
     return {};
 }
 

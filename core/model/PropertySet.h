@@ -7,6 +7,7 @@
 // Each value may carry a standard deviation `sigma` (>= 0, same unit), sampled by Monte Carlo.
 #include "model/Quantity.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,9 @@ public:
     // Checks `value` against spec `index` without storing it; returns an empty string if valid,
     // otherwise the reason ("must be greater than 0 m").
     std::string validate(int index, double value) const;
+    // The same, with the range bounds written by `formatBound` (SI in, text out): the UI names
+    // them in the field's display unit ("must be greater than 0 mm").
+    std::string validate(int index, double value, const std::function<std::string(double si)>& formatBound) const;
 
     // Choice helpers: the choice name of the current value, and the index of a name (-1 if none).
     const std::string& choiceName(int index) const;

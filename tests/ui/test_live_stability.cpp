@@ -92,7 +92,7 @@ private slots:
         QCOMPARE(page.analysis()->current().stability.cp_m, ref.cp_m);
         QCOMPARE(page.analysis()->current().stability.cg_m, ref.cg_m);
         QVERIFY(ref.margin_cal > before);
-        QCOMPARE(page.stabilityPanel()->marginText(), QString("%1 cal").arg(ref.margin_cal, 0, 'f', 2));
+        QCOMPARE(page.stabilityPanel()->marginText(), QString("%1\u00a0cal").arg(ref.margin_cal, 0, 'f', 2));
 
         // The Mach slider recomputes at the new Mach.
         page.stabilityPanel()->machSlider()->setValue(150);
@@ -205,11 +205,12 @@ private slots:
         QFETCH(int, quantity);
         QFETCH(QString, text);
         UnitSystem::instance().setSystem(static_cast<UnitSystem::System>(system));
-        QCOMPARE(UnitSystem::instance().format(si, static_cast<Quantity>(quantity)), text);
+        // Number and unit are joined by a non-breaking space (a wrapped label keeps them together).
+        QCOMPARE(UnitSystem::instance().format(si, static_cast<Quantity>(quantity)), QString(text).replace(' ', QChar(0x00a0)));
         UnitSystem::instance().setSystem(UnitSystem::Metric);
         // Distances: 1 ft.
         UnitSystem::instance().setSystem(UnitSystem::Imperial);
-        QCOMPARE(UnitSystem::instance().format(0.3048, Quantity::Length, LengthScale::Distance), QString("1.0 ft"));
+        QCOMPARE(UnitSystem::instance().format(0.3048, Quantity::Length, LengthScale::Distance), QString("1.0\u00a0ft"));
         UnitSystem::instance().setSystem(UnitSystem::Metric);
     }
 
