@@ -4,10 +4,12 @@
 #include "ComponentTreeModel.h"
 #include "DragChart.h"
 #include "LiveAnalysis.h"
+#include "LiveFlight.h"
 #include "PageLayout.h"
 #include "PropertyEditor.h"
 #include "RocketProfileView.h"
 #include "StabilityPanel.h"
+#include "WarningsList.h"
 
 #include <QGroupBox>
 #include <QHeaderView>
@@ -57,6 +59,9 @@ DesignEditorPage::DesignEditorPage(DesignDocument* doc, QWidget* parent) : QWidg
 
     analysis_ = new LiveAnalysis(doc, this);
     stability_ = new StabilityPanel(analysis_, this);
+    live_ = new LiveFlight(doc, this);
+    stability_->setLiveFlight(live_);
+    warnings_ = new WarningsList(doc, live_, this);
     profile_ = new RocketProfileView(analysis_, this);
     drag_ = new DragChart(doc, this);
     bottom_ = new QTabWidget(this);
@@ -67,22 +72,25 @@ DesignEditorPage::DesignEditorPage(DesignDocument* doc, QWidget* parent) : QWidg
     auto* top = new QSplitter(Qt::Horizontal, this);
     top->addWidget(boxed(tr("Components"), tree_, top));
     top->addWidget(boxed(tr("Properties"), editorScroll, top));
-    top->addWidget(boxed(tr("Stability"), stability_, top));
+    // Scrolls rather than forcing the window taller (the window works at 1024 x 700).
+    top->addWidget(boxed(tr("Stability"), scrollArea(stability_, top), top));
     top->setStretchFactor(0, 2);
     top->setStretchFactor(1, 3);
     top->setStretchFactor(2, 2);
     auto* split = new QSplitter(Qt::Vertical, this);
     split->addWidget(top);
+    split->addWidget(warnings_);
     split->addWidget(bottom_);
     split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
-    split->setSizes({520, 380});
+    split->setStretchFactor(2, 2);
+    split->setSizes({520, 90, 380});
     auto* l = new QVBoxLayout(this);
     l->setContentsMargins(0, 0, 0, 0);
     l->addWidget(split);
 
     connect(tree_->selectionModel(), &QItemSelectionModel::currentChanged, this, &DesignEditorPage::syncSelection);
     connect(actions_, &ComponentActions::componentPlaced, this, &DesignEditorPage::select);
+    connect(profile_, &RocketProfileView::componentClicked, this, &DesignEditorPage::select);
     connect(model_, &QAbstractItemModel::rowsInserted, this, [this](const QModelIndex& parent) {
         tree_->expand(parent);
     });
@@ -127,6 +135,7 @@ void DesignEditorPage::syncSelection()
 {
     const Component* c = selectedComponent();
     actions_->setSelection(c);
+    profile_->setSelectedPath(c ? std::optional<ComponentPath>(pathOf(*c)) : std::nullopt);
     if (c)
         editor_->setTarget(PropertyTarget::component(pathOf(*c)));
     else

@@ -1,9 +1,11 @@
 #pragma once
 // The "Design" tab: the component tree (with the add/delete/duplicate/move actions in a context
 // menu), the property form of the selected part, the stability panel, and below them the side
-// profile and, on a second tab, the drag coefficient against Mach.
+// profile and, on a second tab, the drag coefficient against Mach. Between them, the design's
+// warnings (WarningsList). The live flight (LiveFlight) re-flies the design after every edit;
+// the stability panel shows its prediction.
 // Selection follows edits: a new or moved part is selected, a deleted one hands the selection to
-// its parent.
+// its parent. A click on a part in the profile selects it; the selected part is outlined there.
 #include "DesignDocument.h"
 
 #include <QWidget>
@@ -17,6 +19,8 @@ class ComponentActions;
 class ComponentTreeModel;
 class DragChart;
 class LiveAnalysis;
+class LiveFlight;
+class WarningsList;
 class PropertyEditor;
 class RocketProfileView;
 class StabilityPanel;
@@ -31,6 +35,8 @@ public:
     ComponentActions* actions() const { return actions_; }
     PropertyEditor* propertyEditor() const { return editor_; }
     LiveAnalysis* analysis() const { return analysis_; }
+    LiveFlight* liveFlight() const { return live_; }
+    WarningsList* warningsList() const { return warnings_; }
     StabilityPanel* stabilityPanel() const { return stability_; }
     RocketProfileView* profileView() const { return profile_; }
     DragChart* dragChart() const { return drag_; }
@@ -48,6 +54,8 @@ private:
     ComponentActions* actions_;
     PropertyEditor* editor_;
     LiveAnalysis* analysis_;
+    LiveFlight* live_;
+    WarningsList* warnings_;
     StabilityPanel* stability_;
     RocketProfileView* profile_;
     DragChart* drag_;

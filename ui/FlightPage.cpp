@@ -3,6 +3,7 @@
 #include "FlightCharts.h"
 #include "FlightSummaryView.h"
 #include "PageLayout.h"
+#include "WarningsList.h"
 
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -38,7 +39,7 @@ FlightPage::FlightPage(DesignDocument* doc, QWidget* parent)
     buttons->addWidget(run_);
     buttons->addWidget(cancel_);
     auto* left = new QWidget(this);
-    auto* ll = new QVBoxLayout(left);
+    auto* ll = leftLayout_ = new QVBoxLayout(left);
     ll->setContentsMargins(0, 0, 0, 0);
     ll->addLayout(buttons);
     ll->addWidget(progress_);
@@ -68,6 +69,15 @@ FlightPage::FlightPage(DesignDocument* doc, QWidget* parent)
         if (runner_->last().ran && (f & ~unsigned(ChangeSigma | ChangeDispersion)) != 0)
             stale_->show();
     });
+}
+
+void FlightPage::setLiveFlight(LiveFlight* live)
+{
+    if (warnings_)
+        return;
+    warnings_ = new WarningsList(doc_, live, this);
+    // Under the status lines, above the summary.
+    leftLayout_->insertWidget(leftLayout_->indexOf(stale_) + 1, warnings_);
 }
 
 bool FlightPage::run()

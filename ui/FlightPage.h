@@ -10,11 +10,14 @@
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QVBoxLayout;
 
 namespace loft::ui {
 
 class FlightCharts;
 class FlightSummaryView;
+class LiveFlight;
+class WarningsList;
 
 class FlightPage : public QWidget {
     Q_OBJECT
@@ -25,6 +28,9 @@ public:
     FlightCharts* charts() const { return charts_; }
     FlightSummaryView* summary() const { return summary_; }
     QProgressBar* progressBar() const { return progress_; }
+    // Shows the design's warnings (WarningsList over the document and `live`) under the buttons.
+    void setLiveFlight(LiveFlight* live);
+    WarningsList* warningsList() const { return warnings_; }
     bool run();
     void cancel();
 
@@ -38,6 +44,8 @@ private:
     QProgressBar* progress_;
     QLabel* status_;
     QLabel* stale_;
+    QVBoxLayout* leftLayout_;
+    WarningsList* warnings_ = nullptr;
     FlightSummaryView* summary_;
     FlightCharts* charts_;
 };

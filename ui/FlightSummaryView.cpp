@@ -55,13 +55,13 @@ QString FlightSummaryView::formatValue(const QString& key, double si)
     if (key == "max_acceleration") {
         const DisplayUnit s = u.unit(Quantity::Speed);
         // In g as well: standard gravity 9.80665 m/s^2 (CGPM 1901).
-        return QStringLiteral("%1 %2 (%3 g)")
+        return QStringLiteral("%1\u00a0%2 (%3\u00a0g)")
             .arg(QString::number(s.toDisplay(si), 'f', 1), s.symbol + QChar(0x00b2), QString::number(si / 9.80665, 'f', 1));
     }
     if (key == "max_mach")
         return QString::number(si, 'f', 3);
     if (key == "stability_rail_exit" || key == "min_stability")
-        return QObject::tr("%1 cal").arg(si, 0, 'f', 2);
+        return QObject::tr("%1\u00a0cal").arg(si, 0, 'f', 2);
     if (key == "time_to_apogee" || key == "flight_time")
         return u.format(si, Quantity::Time);
     return QString::number(si);
@@ -84,6 +84,13 @@ void FlightSummaryView::setResult(const FlightResult* r, double elapsed_s, const
     set("status", r->ok() ? tr("Flight completed") + took
                           : tr("Failed: %1").arg(QString::fromStdString(r->failureMessage.empty() ? failureKey(r->failure)
                                                                                                   : r->failureMessage)));
+    if (!r->ok()) {
+        // A failed flight has no apogee or landing to report: its zeros would read as results.
+        for (auto& f : fields_)
+            if (f.first != "status")
+                f.second->setText(QStringLiteral("\u2014"));
+        return;
+    }
     set("apogee", formatValue("apogee", r->apogee_m));
     set("time_to_apogee", formatValue("time_to_apogee", r->timeToApogee_s));
     set("max_velocity", formatValue("max_velocity", r->maxVelocity_mps));
@@ -100,7 +107,7 @@ void FlightSummaryView::setResult(const FlightResult* r, double elapsed_s, const
         for (double d : delays_s)
             listed << QString::number(d);
         const double early = r->optimumDelay_s() - *pick;
-        delay += tr("\nof the motor's %1 s: %2 s, %3")
+        delay += tr("\nof the motor's %1\u00a0s: %2\u00a0s, %3")
                      .arg(listed.join(", "))
                      .arg(*pick)
                      .arg(early >= 0 ? tr("%1 before apogee").arg(formatValue("time_to_apogee", early))

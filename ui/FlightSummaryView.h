@@ -2,7 +2,8 @@
 // The summary of one flight: apogee, speeds, accelerations, rail exit, stability, burnout,
 // deployments, landing and flight time, or why the flight failed. Values in display units. With
 // the motor's listed ejection delays, the optimum delay line also names the one to pick
-// (chooseEjectionDelay) and how long before or after apogee it fires.
+// (chooseEjectionDelay) and how long before or after apogee it fires. A failed flight shows its
+// reason and "—" for every value. Number and unit are joined by a non-breaking space.
 #include "motor/Motor.h"
 #include "sim/FlightResult.h"
 

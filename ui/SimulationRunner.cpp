@@ -10,7 +10,7 @@
 namespace loft::ui {
 
 SimulationOutcome runSimulation(const Design& design, const std::atomic<bool>* cancel,
-                                std::atomic<double>* flightTime)
+                                std::atomic<double>* flightTime, bool recordSeries)
 {
     SimulationOutcome out;
     QElapsedTimer timer;
@@ -20,8 +20,9 @@ SimulationOutcome runSimulation(const Design& design, const std::atomic<bool>* c
         const FlightSetup setup = makeFlightSetup(design, nullptr, &w);
         for (const auto& x : w)
             out.warnings << QString::fromStdString(x.text());
+        out.located = std::move(w);
         SimulationControl control;
-        control.recordSeries = true;
+        control.recordSeries = recordSeries;
         control.cancel = cancel;
         if (flightTime)
             control.progress = [flightTime](double t) {

@@ -23,6 +23,7 @@ struct SimulationOutcome {
     bool ran = false;       // false: the design could not be set up (error says why)
     QString error;
     QStringList warnings;
+    Warnings located;       // the same warnings with file, line and field (part)
     FlightResult result;    // full resolution (exports)
     FlightTimeSeries plotSeries;  // result.series thinned for charts (SeriesThinning.h)
     double elapsed_s = 0;   // wall-clock time of the run, without the thinning
@@ -64,8 +65,9 @@ private:
 };
 
 // The run itself (used by the runner's worker and by tests as the reference).
+// `recordSeries` false: the summary and events only (the live prediction needs no series).
 SimulationOutcome runSimulation(const Design& design, const std::atomic<bool>* cancel = nullptr,
-                                std::atomic<double>* flightTime = nullptr);
+                                std::atomic<double>* flightTime = nullptr, bool recordSeries = true);
 
 } // namespace loft::ui
 

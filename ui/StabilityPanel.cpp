@@ -1,5 +1,7 @@
 #include "StabilityPanel.h"
 
+#include "FlightSummaryView.h"
+#include "LiveFlight.h"
 #include "UnitSystem.h"
 
 #include <QDoubleSpinBox>
@@ -68,6 +70,19 @@ StabilityPanel::StabilityPanel(LiveAnalysis* analysis, QWidget* parent)
     form->addRow(tr("Margin / length"), marginPercent_);
     form->addRow(tr("Mach"), machRow);
     form->addRow(tr("Warn above"), upper_);
+    const std::pair<const char*, QString> flightRows[] = {
+        {"apogee", tr("Apogee")},
+        {"max_velocity", tr("Max. velocity")},
+        {"rail_exit_velocity", tr("Rail exit velocity")},
+        {"optimum_delay", tr("Optimum delay")},
+    };
+    for (const auto& [key, label] : flightRows) {
+        QLabel* v = mk();
+        v->setText(QStringLiteral("\u2014"));
+        v->setToolTip(tr("Predicted by flying the design after every edit"));
+        form->addRow(label, v);
+        flight_.append({QString::fromLatin1(key), v});
+    }
 
     parts_ = new QTableWidget(0, 3, this);
     parts_->setHorizontalHeaderLabels({tr("Part"), tr("CN\u03b1 (/rad)"), tr("CP")});
@@ -102,6 +117,40 @@ void StabilityPanel::setUpperThreshold(double cal)
     upper_->setValue(cal);
 }
 
+void StabilityPanel::setLiveFlight(LiveFlight* live)
+{
+    live_ = live;
+    connect(live, &LiveFlight::updated, this, &StabilityPanel::refreshFlight);
+    connect(&UnitSystem::instance(), &UnitSystem::changed, this, &StabilityPanel::refreshFlight);
+    refreshFlight();
+}
+
+QString StabilityPanel::flightText(const QString& key) const
+{
+    for (const auto& f : flight_)
+        if (f.first == key)
+            return f.second->text();
+    return {};
+}
+
+void StabilityPanel::refreshFlight()
+{
+    const bool ok = live_ && live_->hasOutcome() && live_->last().ran && live_->last().result.ok();
+    for (const auto& f : flight_) {
+        if (!ok) {
+            f.second->setText(QStringLiteral("\u2014"));
+            continue;
+        }
+        const FlightResult& r = live_->last().result;
+        const double v = f.first == "apogee"               ? r.apogee_m
+                         : f.first == "max_velocity"       ? r.maxVelocity_mps
+                         : f.first == "rail_exit_velocity" ? r.railExitVelocity_mps
+                                                           : r.optimumDelay_s();
+        // The optimum delay is a time: formatted as the summary's times.
+        f.second->setText(FlightSummaryView::formatValue(f.first == "optimum_delay" ? "time_to_apogee" : f.first, v));
+    }
+}
+
 QString StabilityPanel::marginText() const
 {
     return margin_->text();
@@ -127,7 +176,7 @@ void StabilityPanel::refresh()
     cg_->setText(u.format(s.cg_m, Quantity::Length));
     cp_->setText(u.format(s.cp_m, Quantity::Length));
     cna_->setText(QString::number(s.cnAlpha, 'f', 3) + tr(" /rad"));
-    margin_->setText(tr("%1 cal").arg(s.margin_cal, 0, 'f', 2));
+    margin_->setText(tr("%1\u00a0cal").arg(s.margin_cal, 0, 'f', 2));
     // Rows are reused: recreating items on every edit doubled the panel's update time.
     parts_->setRowCount(static_cast<int>(s.components.size()));
     auto cell = [this](int r, int c, const QString& text, bool right) {

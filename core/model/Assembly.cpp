@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace loft {
 
@@ -86,13 +87,13 @@ RocketGeometry buildGeometry(const Rocket& rocket)
     return g;
 }
 
-static MassProperties subtreeMass(const Component& c)
+MassProperties massWithContents(const Component& c)
 {
     MassProperties m;
     if (c.type() != ComponentType::Rocket && c.type() != ComponentType::Stage)
         m = c.massProperties().shifted(c.absoluteX());
     for (const auto& ch : c.children())
-        m += subtreeMass(*ch);
+        m += massWithContents(*ch);
     if (c.type() == ComponentType::Rocket || c.type() == ComponentType::Stage)
         m = static_cast<const AssemblyOverrides&>(c).applyOverrides(m);
     return m;
@@ -100,30 +101,60 @@ static MassProperties subtreeMass(const Component& c)
 
 MassProperties dryMass(const Rocket& rocket)
 {
-    return subtreeMass(rocket);
+    return massWithContents(rocket);
+}
+
+MotorMountInfo mountInfo(const Component& c)
+{
+    // BodyTube and InnerTube hold a motor the same way: aft end + overhang, the tube's bore.
+    if (c.type() == ComponentType::InnerTube) {
+        const auto& t = static_cast<const InnerTube&>(c);
+        return {true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(), t.innerRadius(), c.absoluteX()};
+    }
+    if (c.type() == ComponentType::BodyTube) {
+        const auto& t = static_cast<const BodyTube&>(c);
+        return {true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(), t.innerRadius(), c.absoluteX()};
+    }
+    return {};
+}
+
+std::vector<std::string> motorFitProblems(const MotorMountInfo& mount, double motorDiameter_m, double motorLength_m)
+{
+    std::vector<std::string> out;
+    if (!mount.found)
+        return out;
+    char msg[200];
+    // 0.1 % of slack: a 29.0 mm motor in a 29.0 mm bore written with rounding fits.
+    if (mount.innerRadius_m > 0 && 0.5 * motorDiameter_m > mount.innerRadius_m * 1.001) {
+        std::snprintf(msg, sizeof msg, "the motor (%.1f mm) is wider than the mount tube %s (%.1f mm inside)",
+                      motorDiameter_m * 1000, mount.name.c_str(), 2000 * mount.innerRadius_m);
+        out.emplace_back(msg);
+    }
+    const double tubeLength = mount.aftX_m - mount.foreX_m;  // with the overhang
+    if (motorLength_m > tubeLength * 1.001 + 1e-4) {
+        std::snprintf(msg, sizeof msg, "the motor (%.0f mm long) is longer than the mount tube %s (%.0f mm with overhang)",
+                      motorLength_m * 1000, mount.name.c_str(), tubeLength * 1000);
+        out.emplace_back(msg);
+    }
+    return out;
 }
 
 MotorMountInfo findMotorMount(const Rocket& rocket)
 {
     MotorMountInfo flagged, lastInner, lastBody;
     rocket.visit([&](const Component& c) {
-        if (c.type() == ComponentType::InnerTube) {
-            const auto& t = static_cast<const InnerTube&>(c);
-            MotorMountInfo m{true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(),
-                             t.innerRadius()};
-            if (t.isMotorMount() && !flagged.found)
-                flagged = m;
-            if (!lastInner.found || m.aftX_m >= lastInner.aftX_m)
-                lastInner = m;
-        } else if (c.type() == ComponentType::BodyTube) {
-            const auto& t = static_cast<const BodyTube&>(c);
-            MotorMountInfo m{true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(),
-                             t.innerRadius()};
-            if (t.isMotorMount() && !flagged.found)
-                flagged = m;
-            if (!lastBody.found || m.aftX_m >= lastBody.aftX_m)
-                lastBody = m;
-        }
+        const bool inner = c.type() == ComponentType::InnerTube;
+        if (!inner && c.type() != ComponentType::BodyTube)
+            return;
+        const MotorMountInfo m = mountInfo(c);
+        // The tube property layout is shared (tubeSpecs): one index reads the flag of both.
+        const bool flaggedMount = inner ? static_cast<const InnerTube&>(c).isMotorMount()
+                                        : static_cast<const BodyTube&>(c).isMotorMount();
+        if (flaggedMount && !flagged.found)
+            flagged = m;
+        MotorMountInfo& last = inner ? lastInner : lastBody;
+        if (!last.found || m.aftX_m >= last.aftX_m)
+            last = m;
     });
     if (flagged.found)
         return flagged;

@@ -62,6 +62,9 @@ struct RocketGeometry {
 // Throws InputError if the rocket has no body or an invalid one (zero reference radius).
 RocketGeometry buildGeometry(const Rocket& rocket);
 
+// A part with everything below it, about the nose tip, every override in the subtree applied
+// (the part's own too).
+MassProperties massWithContents(const Component& c);
 // Dry mass (everything but the motor) about the nose tip, with part, stage and rocket overrides.
 MassProperties dryMass(const Rocket& rocket);
 
@@ -70,7 +73,14 @@ struct MotorMountInfo {
     std::string name;
     double aftX_m = 0;       // where the motor's aft end sits (tube aft end + overhang)
     double innerRadius_m = 0;
+    double foreX_m = 0;      // the tube's fore end
 };
+// The mount a body tube or inner tube makes (found = false for any other part).
+MotorMountInfo mountInfo(const Component& tube);
+// Why a motor of this diameter and length does not fit the mount: wider than its bore, longer
+// than the tube with its overhang (the motor would reach past the tube's fore end). Empty if it
+// fits or there is no mount.
+std::vector<std::string> motorFitProblems(const MotorMountInfo& mount, double motorDiameter_m, double motorLength_m);
 // The first component flagged as motor mount (depth first); else the aft-most inner tube or,
 // failing that, the aft-most body tube with its aft end as mount.
 MotorMountInfo findMotorMount(const Rocket& rocket);

@@ -125,13 +125,9 @@ FlightSetup makeFlightSetup(const Design& design, const Motor* motor, Warnings* 
             throw InputError({design.sourcePath, 0, "motor mount"}, "the rocket has no tube to hold the motor");
         s.motorForeX_m = mount.aftX_m - s.motor.length_m;
         nozzleRadius = 0.5 * s.motor.diameter_m;
-        if (warnings && mount.innerRadius_m > 0 && 0.5 * s.motor.diameter_m > mount.innerRadius_m * 1.001)
-        {
-            char msg[200];
-            std::snprintf(msg, sizeof msg, "the motor (%.1f mm) is wider than the mount tube %s (%.1f mm inside)",
-                          s.motor.diameter_m * 1000, mount.name.c_str(), 2000 * mount.innerRadius_m);
-            warnings->push_back({{design.sourcePath, 0, "motor mount"}, msg});
-        }
+        if (warnings)
+            for (const std::string& msg : motorFitProblems(mount, s.motor.diameter_m, s.motor.length_m))
+                warnings->push_back({{design.sourcePath, 0, "motor mount"}, msg});
     }
     s.aero = std::make_shared<AeroModel>(s.geometry, nozzleRadius);
     s.recovery = recoveryDevices(rocket);
