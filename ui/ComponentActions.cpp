@@ -26,6 +26,27 @@ const std::vector<ComponentType>& typesInOrder()
     return t;
 }
 
+// The toolbar's label under the icon: short, so that the toolbar fits a 1024 px window (the
+// menus and tooltips keep the full name).
+QString shortLabel(ComponentType t)
+{
+    switch (t) {
+    case T::NoseCone: return QObject::tr("Nose");
+    case T::BodyTube: return QObject::tr("Tube");
+    case T::Transition: return QObject::tr("Transition");
+    case T::TrapezoidalFinSet: return QObject::tr("Fins");
+    case T::EllipticalFinSet: return QObject::tr("Elliptic");
+    case T::FreeformFinSet: return QObject::tr("Free-form");
+    case T::LaunchLug: return QObject::tr("Lug");
+    case T::RailButton: return QObject::tr("Button");
+    case T::InnerTube: return QObject::tr("Inner tube");
+    case T::CenteringRing: return QObject::tr("Ring");
+    case T::MassComponent: return QObject::tr("Mass");
+    case T::Parachute: return QObject::tr("Chute");
+    default: return QObject::tr(typeLabel(t));
+    }
+}
+
 // A new body part takes the radius of its neighbour so the profile stays continuous, as a
 // builder would pick a tube that fits (OpenRocket's automatic radius does the same).
 void fitToNeighbour(Component& c, const Component& parent, int row)
@@ -54,6 +75,7 @@ ComponentActions::ComponentActions(DesignDocument* doc, QObject* parent) : QObje
 {
     for (ComponentType t : typesInOrder()) {
         auto* a = new QAction(componentIcon(t), tr(typeLabel(t)), this);
+        a->setIconText(shortLabel(t));
         a->setToolTip(tr("Add a %1").arg(QString(typeLabel(t)).toLower()));
         connect(a, &QAction::triggered, this, [this, t] { addComponent(t); });
         add_.push_back(a);

@@ -5,6 +5,7 @@
 #include "motor/ResolveMotor.h"
 #include "util/InputError.h"
 
+#include <QDir>
 #include <QFileInfo>
 
 namespace loft::ui {
@@ -41,7 +42,16 @@ DesignDocument::~DesignDocument()
 
 QString DesignDocument::displayName() const
 {
-    return filePath_.isEmpty() ? tr("Untitled") : QFileInfo(filePath_).fileName();
+    const QString p = suggestedPath();
+    return p.isEmpty() ? tr("Untitled") : QFileInfo(p).fileName();
+}
+
+QString DesignDocument::suggestedPath() const
+{
+    if (!filePath_.isEmpty() || importedFrom_.isEmpty())
+        return filePath_;
+    const QFileInfo f(importedFrom_);
+    return f.dir().filePath(f.completeBaseName() + ".loft");
 }
 
 void DesignDocument::attachListener()
@@ -64,12 +74,21 @@ void DesignDocument::finishBatch()
 
 void DesignDocument::resetDesign(Design d, const QString& filePath)
 {
+    resetDesign(std::move(d), filePath, ClearFileInfo);
+}
+
+void DesignDocument::resetDesign(Design d, const QString& filePath, FileInfo info)
+{
     emit aboutToReset();
     undo_->clear();
     design_->rocket->setListener({});
     design_ = std::make_unique<Design>(std::move(d));
     attachListener();
     filePath_ = filePath;
+    if (info == ClearFileInfo) {
+        importedFrom_.clear();
+        fileWarnings_.clear();
+    }
     resolveMotor();
     undo_->setClean();
     emit resetDone();
@@ -87,7 +106,10 @@ void DesignDocument::open(const QString& path, QStringList* warnings)
             warnings->append(QString::fromStdString(x.text()));
     // A .ork is imported: saving must not overwrite it with .loft content.
     const bool native = path.endsWith(".loft", Qt::CaseInsensitive);
-    resetDesign(std::move(d), native ? path : QString());
+    // Set before resetDesign() announces the new design, so that its listeners see them.
+    fileWarnings_ = std::move(w);
+    importedFrom_ = native ? QString() : path;
+    resetDesign(std::move(d), native ? path : QString(), KeepFileInfo);
 }
 
 void DesignDocument::save(const QString& path)
@@ -96,6 +118,7 @@ void DesignDocument::save(const QString& path)
     saveDesign(*design_, path.toStdString());
     if (filePath_ != path) {
         filePath_ = path;
+        importedFrom_.clear();
         emit filePathChanged(path);
     }
     undo_->setClean();

@@ -35,8 +35,18 @@ public:
     QUndoStack* undoStack() const { return undo_; }
 
     QString filePath() const { return filePath_; }
-    // "Untitled" or the file's name.
+    // "Untitled", the file's name, or for an imported .ork the name it would be saved as
+    // ("rocket.loft" for rocket.ork).
     QString displayName() const;
+    // The .ork (or other non-native file) the design was imported from; empty for a .loft or a
+    // new design.
+    QString importedFrom() const { return importedFrom_; }
+    // Where Save As proposes to save: the file itself, or the imported file's folder and name
+    // with .loft; empty for a new design.
+    QString suggestedPath() const;
+    // The warnings of reading the design's file (every one, each with file, line and part);
+    // replaced when another design is opened, cleared by New.
+    const Warnings& fileWarnings() const { return fileWarnings_; }
     bool isModified() const { return !undo_->isClean(); }
 
     // Replaces the design (New/Open): clears the undo stack, marks clean.
@@ -102,6 +112,8 @@ signals:
     void filePathChanged(const QString& path);
 
 private:
+    enum FileInfo { ClearFileInfo, KeepFileInfo };
+    void resetDesign(Design d, const QString& filePath, FileInfo info);
     void attachListener();
     void resolveMotor();
     void finishBatch();
@@ -109,6 +121,8 @@ private:
     std::unique_ptr<Design> design_;
     QUndoStack* undo_;
     QString filePath_;
+    QString importedFrom_;
+    Warnings fileWarnings_;
     std::optional<Motor> motor_;
     QString motorError_;
     int batchDepth_ = 0;

@@ -15,6 +15,7 @@
 #include "ReportExport.h"
 #include "RocketProfileView.h"
 #include "StabilityPanel.h"
+#include "LiveFlight.h"
 #include "commands/SetMotorCommand.h"
 #include "io/TimeSeriesCsv.h"
 #include "montecarlo/MonteCarlo.h"
@@ -28,6 +29,8 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QImage>
+#include <QKeyEvent>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QPainter>
@@ -77,7 +80,10 @@ MainWindow::MainWindow(QWidget* parent)
     tabs_->addTab(flight_, tr("&Flight"));
     tabs_->addTab(monteCarlo_, tr("&Monte Carlo"));
     setCentralWidget(tabs_);
+    flight_->setLiveFlight(editor_->liveFlight());
     buildMenus();
+    // Sees the shortcut requests of every widget, to give Undo/Redo to the document (below).
+    qApp->installEventFilter(this);
     statusBar()->showMessage(tr("Ready"), 2000);
 
     connect(doc_, &DesignDocument::modifiedChanged, this, &MainWindow::updateTitle);
@@ -137,10 +143,25 @@ void MainWindow::buildMenus()
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+    // Fixed labels (QUndoStack's own actions rename themselves "Undo Set span of Fins" at every
+    // edit, which made the toolbar jump); the command is named in the tooltip.
+    QUndoStack* stack = doc_->undoStack();
+    QAction* undo = undo_ = new QAction(QIcon::fromTheme("edit-undo"), tr("&Undo"), this);
     undo->setShortcut(QKeySequence::Undo);
-    QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction* redo = redo_ = new QAction(QIcon::fromTheme("edit-redo"), tr("&Redo"), this);
     redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    connect(undo, &QAction::triggered, stack, &QUndoStack::undo);
+    connect(redo, &QAction::triggered, stack, &QUndoStack::redo);
+    auto syncUndo = [this, stack] {
+        undo_->setEnabled(stack->canUndo());
+        redo_->setEnabled(stack->canRedo());
+        undo_->setToolTip(stack->canUndo() ? tr("Undo %1").arg(stack->undoText()) : tr("Nothing to undo"));
+        redo_->setToolTip(stack->canRedo() ? tr("Redo %1").arg(stack->redoText()) : tr("Nothing to redo"));
+    };
+    connect(stack, &QUndoStack::indexChanged, this, syncUndo);
+    connect(stack, &QUndoStack::canUndoChanged, this, syncUndo);
+    connect(stack, &QUndoStack::canRedoChanged, this, syncUndo);
+    syncUndo();
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
@@ -201,8 +222,43 @@ void MainWindow::buildMenus()
 
 void MainWindow::updateTitle()
 {
-    setWindowTitle(tr("%1[*] \u2014 Loft").arg(doc_->displayName()));
+    const QString from = doc_->importedFrom();
+    setWindowTitle(from.isEmpty() ? tr("%1[*] \u2014 Loft").arg(doc_->displayName())
+                                  : tr("%1[*] (imported from %2) \u2014 Loft")
+                                        .arg(doc_->displayName(), QFileInfo(from).fileName()));
     setWindowModified(doc_->isModified());
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    if (recordRecent_)
+        recent_->add(path);
+}
+
+bool MainWindow::eventFilter(QObject* o, QEvent* e)
+{
+    // A focused line edit claims Ctrl+Z/Ctrl+Y for its own text history, so the window's Undo
+    // never fired while typing in a form. It keeps them only while it holds typing of its own
+    // to undo (an uncommitted edit); otherwise the shortcut goes to the document's Undo/Redo.
+    if (e->type() == QEvent::ShortcutOverride) {
+        auto* k = static_cast<QKeyEvent*>(e);
+        const bool isUndo = k->matches(QKeySequence::Undo);
+        const bool isRedo = k->matches(QKeySequence::Redo) || k->keyCombination() == QKeyCombination(Qt::ControlModifier, Qt::Key_Y)
+                            || k->keyCombination() == QKeyCombination(Qt::ControlModifier | Qt::ShiftModifier, Qt::Key_Z);
+        auto* w = qobject_cast<QWidget*>(o);
+        if ((isUndo || isRedo) && w && w->window() == this) {
+            QLineEdit* edit = qobject_cast<QLineEdit*>(w);
+            if (!edit)
+                edit = w->findChild<QLineEdit*>(QString(), Qt::FindDirectChildrenOnly);
+            const bool ownTyping = edit && edit->isModified()
+                                   && (isUndo ? edit->isUndoAvailable() : edit->isRedoAvailable());
+            if (!ownTyping) {
+                e->ignore();
+                return true;
+            }
+        }
+    }
+    return QMainWindow::eventFilter(o, e);
 }
 
 void MainWindow::reportError(const QString& title, const QString& text)
@@ -242,9 +298,11 @@ bool MainWindow::openFile(const QString& path)
     try {
         QStringList warnings;
         doc_->open(path, &warnings);
-        recent_->add(path);
+        addRecent(path);
+        // Every warning stays listed on the Design and Flight pages (WarningsList).
         if (!warnings.isEmpty())
-            statusBar()->showMessage(tr("Opened with %1 warnings: %2").arg(warnings.size()).arg(warnings.first()), 10000);
+            statusBar()->showMessage(tr("Opened %1 with %2 warnings (listed on the Design page)")
+                                         .arg(QFileInfo(path).fileName()).arg(warnings.size()), 10000);
         else
             statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 4000);
         if (!doc_->motorError().isEmpty())
@@ -262,7 +320,7 @@ bool MainWindow::save()
         return saveAs();
     try {
         doc_->save(doc_->filePath());
-        recent_->add(doc_->filePath());
+        addRecent(doc_->filePath());
         statusBar()->showMessage(tr("Saved %1").arg(doc_->displayName()), 3000);
         return true;
     } catch (const InputError& e) {
@@ -275,14 +333,14 @@ bool MainWindow::saveAs(const QString& given)
 {
     QString path = given;
     if (path.isEmpty())
-        path = QFileDialog::getSaveFileName(this, tr("Save design"), doc_->filePath(), tr("Loft designs (*.loft)"));
+        path = QFileDialog::getSaveFileName(this, tr("Save design"), doc_->suggestedPath(), tr("Loft designs (*.loft)"));
     if (path.isEmpty())
         return false;
     if (!path.endsWith(".loft", Qt::CaseInsensitive))
         path += ".loft";
     try {
         doc_->save(path);
-        recent_->add(path);
+        addRecent(path);
         return true;
     } catch (const InputError& e) {
         reportError(tr("Could not save"), QString::fromStdString(e.what()));

@@ -3,7 +3,11 @@
 // the menus and toolbar. File handling: New / Open / Open Recent / Save / Save As; the title
 // shows the file name and "*" while there are unsaved changes; closing or replacing a modified
 // design asks first. Motor files (.eng, .rse, .csv) dropped on the window open the import
-// dialog; designs (.loft, .ork) dropped on it are opened.
+// dialog; designs (.loft, .ork) dropped on it are opened. An imported .ork is titled and saved
+// (Save As proposes) under its own name with .loft.
+// Undo and Redo act on the design from anywhere in the window, also with a field focused (a
+// field's own typing, not yet committed, is undone first); their toolbar buttons keep a fixed
+// label and name the command in the tooltip.
 #include "DesignDocument.h"
 
 #include <QMainWindow>
@@ -54,11 +58,16 @@ public:
     void reportError(const QString& title, const QString& text);
     // True if it is fine to drop the current design (saved, discarded, or unmodified).
     bool maybeSave();
+    // false: opening and saving leave File > Open Recent alone (screenshots, tests).
+    void setRecordsRecentFiles(bool on) { recordRecent_ = on; }
+    QAction* undoAction() const { return undo_; }
+    QAction* redoAction() const { return redo_; }
 
 protected:
     void closeEvent(QCloseEvent* e) override;
     void dragEnterEvent(QDragEnterEvent* e) override;
     void dropEvent(QDropEvent* e) override;
+    bool eventFilter(QObject* o, QEvent* e) override;
 
 private:
     void buildMenus();
@@ -68,6 +77,7 @@ private:
     void exportReport(bool monteCarlo);
     void exportCurrentChart(const QString& format);
     void showPreferences();
+    void addRecent(const QString& path);
 
     DesignDocument* doc_;
     QTabWidget* tabs_;
@@ -78,6 +88,9 @@ private:
     RecentFiles* recent_;
     QMenu* recentMenu_ = nullptr;
     QAction* showSigmas_ = nullptr;
+    QAction* undo_ = nullptr;
+    QAction* redo_ = nullptr;
+    bool recordRecent_ = true;
     UnsavedChangesHandler askToSave_;
 };
 

@@ -2,10 +2,13 @@
 
 #include "DesignEditorPage.h"
 #include "FlightPage.h"
+#include "LiveFlight.h"
 #include "MainWindow.h"
 #include "MonteCarloPanel.h"
+#include "commands/SetPropertyCommand.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QImage>
 #include <QPixmap>
@@ -23,6 +26,15 @@ void settle()
     for (int i = 0; i < 5; ++i)
         QApplication::processEvents(QEventLoop::AllEvents, 50);
 }
+
+// The live prediction shown beside the margin: wait for the opened design's flight (a few ms).
+void waitForLiveFlight(LiveFlight* live)
+{
+    QElapsedTimer t;
+    t.start();
+    while (live->isPending() && t.elapsed() < 10000)
+        QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 50);
+}
 } // namespace
 
 int takeScreenshot(MainWindow& w, const ScreenshotRequest& r)
@@ -30,6 +42,8 @@ int takeScreenshot(MainWindow& w, const ScreenshotRequest& r)
     w.resize(r.size);
     w.show();
     settle();
+    // A screenshot is not the user opening a file: File > Open Recent stays as it was.
+    w.setRecordsRecentFiles(false);
     if (!r.design.isEmpty() && !w.openFile(r.design))
         return 2;
     w.editorPage()->treeView()->expandAll();
@@ -61,9 +75,20 @@ int takeScreenshot(MainWindow& w, const ScreenshotRequest& r)
         tab = MainWindow::FlightTab;
     }
     if (r.monteCarloRuns > 0) {
+        // The run count shown in the settings is the one run ("200 runs" beside "Runs 200"),
+        // without marking the design modified.
+        DesignDocument* doc = w.document();
+        const int runs = DispersionSettings::Runs;
+        if (doc->design().dispersion.get(DispersionSettings::Runs) != double(r.monteCarloRuns)) {
+            const bool clean = !doc->isModified();
+            doc->undoStack()->push(new SetPropertyCommand(doc, PropertyTarget::dispersion(), runs, false,
+                                                          double(r.monteCarloRuns)));
+            if (clean)
+                doc->undoStack()->setClean();
+        }
         QEventLoop loop;
         QObject::connect(w.monteCarloPanel()->runner(), &MonteCarloRunner::finished, &loop, &QEventLoop::quit);
-        if (w.monteCarloPanel()->run(r.monteCarloRuns))
+        if (w.monteCarloPanel()->run())
             loop.exec();
         const MonteCarloOutcome& o = w.monteCarloPanel()->runner()->last();
         if (!o.ran)
@@ -89,6 +114,7 @@ int takeScreenshot(MainWindow& w, const ScreenshotRequest& r)
         }
     }
     w.showTab(tab);
+    waitForLiveFlight(w.editorPage()->liveFlight());
     settle();
     const QImage image = w.grab().toImage();
     if (!image.save(r.file)) {

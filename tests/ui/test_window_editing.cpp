@@ -1,0 +1,171 @@
+// Editing in the main window as a user does: Ctrl+Z and Ctrl+Y undo and redo the design while a
+// form field has focus; the toolbar's Undo/Redo keep their labels (the command is in the tooltip);
+// add-part actions are disabled where no part of that type can go; an imported .ork is titled
+// and saved as its name with .loft; screenshots leave the recent files alone and show the run
+// count that was run.
+#include "ComponentActions.h"
+#include "DesignEditorPage.h"
+#include "MainWindow.h"
+#include "MonteCarloPanel.h"
+#include "PropertyEditor.h"
+#include "QuantityField.h"
+#include "RecentFiles.h"
+#include "Screenshot.h"
+#include "UiTestSupport.h"
+#include "model/BodyTube.h"
+
+#include <QLineEdit>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QToolBar>
+#include <QToolButton>
+#include <QtTest>
+
+using namespace loft;
+using namespace loft::ui;
+
+namespace {
+const char* kSimpleOrk = LOFT_SHARED_DIR "/openrocket/examples/A simple model rocket.ork";
+
+void typeInto(QuantityField* f, const QString& text)
+{
+    QLineEdit* e = f->lineEdit();
+    e->setFocus();
+    e->selectAll();
+    QTest::keyClicks(e, text);
+}
+} // namespace
+
+class TestWindowEditing : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { uitest::isolateSettings(); }
+
+    void undoAndRedoWorkWithAFieldFocused()
+    {
+        MainWindow w;
+        w.document()->resetDesign(uitest::finlessRocket(), QString());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const Component* tube = w.document()->rocket().child(0)->child(1);
+        w.editorPage()->select(pathOf(*tube));
+        auto* length = qobject_cast<QuantityField*>(w.editorPage()->propertyEditor()->editorFor("length"));
+        QVERIFY(length);
+        typeInto(length, "700");
+        QTest::keyClick(length->lineEdit(), Qt::Key_Return);
+        tube = w.document()->rocket().child(0)->child(1);
+        QCOMPARE(tube->prop(BodyTube::Length), 0.7);
+        QVERIFY(length->lineEdit()->hasFocus());
+
+        // The toolbar label stays "Undo"; the tooltip names the command.
+        QCOMPARE(w.undoAction()->iconText().remove('&'), QString("Undo"));
+        QVERIFY2(w.undoAction()->toolTip().contains("length"), qPrintable(w.undoAction()->toolTip()));
+
+        QTest::keyClick(length->lineEdit(), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(w.document()->rocket().child(0)->child(1)->prop(BodyTube::Length), 0.6);
+        QCOMPARE(length->lineEdit()->text(), QString("600"));  // the field follows
+        QTest::keyClick(length->lineEdit(), Qt::Key_Y, Qt::ControlModifier);
+        QCOMPARE(w.document()->rocket().child(0)->child(1)->prop(BodyTube::Length), 0.7);
+        QTest::keyClick(length->lineEdit(), Qt::Key_Z, Qt::ControlModifier);
+        QTest::keyClick(length->lineEdit(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(w.document()->rocket().child(0)->child(1)->prop(BodyTube::Length), 0.7);
+        QCOMPARE(w.undoAction()->iconText().remove('&'), QString("Undo"));
+        QCOMPARE(w.redoAction()->iconText().remove('&'), QString("Redo"));
+
+        // Typing not yet committed is the field's own to undo; the design is untouched.
+        typeInto(length, "8");
+        QTest::keyClick(length->lineEdit(), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(w.document()->rocket().child(0)->child(1)->prop(BodyTube::Length), 0.7);
+        QCOMPARE(w.document()->undoStack()->index(), 1);
+
+        // With the name field focused too.
+        QLineEdit* name = w.editorPage()->propertyEditor()->nameEdit();
+        name->setFocus();
+        name->selectAll();
+        QTest::keyClicks(name, "Airframe");
+        QTest::keyClick(name, Qt::Key_Return);
+        QCOMPARE(QString::fromStdString(w.document()->rocket().child(0)->child(1)->name()), QString("Airframe"));
+        QTest::keyClick(name, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(QString::fromStdString(w.document()->rocket().child(0)->child(1)->name()), QString("Body tube"));
+    }
+
+    void addActionsAreDisabledWhereTheyCannotAct()
+    {
+        MainWindow w;
+        ComponentActions* a = w.editorPage()->actions();
+        // A new design's empty stage holds body parts only: no fins, no inner parts anywhere.
+        QVERIFY(a->addAction(ComponentType::NoseCone)->isEnabled());
+        QVERIFY(!a->addAction(ComponentType::TrapezoidalFinSet)->isEnabled());
+        QVERIFY(!a->addAction(ComponentType::InnerTube)->isEnabled());
+        QVERIFY(!a->addAction(ComponentType::Parachute)->isEnabled());
+        // Toolbar buttons follow their actions.
+        auto* bar = w.findChild<QToolBar*>("components");
+        QVERIFY(bar);
+        auto* fins = qobject_cast<QToolButton*>(bar->widgetForAction(a->addAction(ComponentType::TrapezoidalFinSet)));
+        QVERIFY(fins);
+        QVERIFY(!fins->isEnabled());
+        a->addAction(ComponentType::BodyTube)->trigger();
+        QVERIFY(a->addAction(ComponentType::TrapezoidalFinSet)->isEnabled());
+        QVERIFY(fins->isEnabled());
+    }
+
+    void theToolbarFitsA1024PixelWindow()
+    {
+        MainWindow w;
+        w.resize(1024, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* bar = w.findChild<QToolBar*>("components");
+        // Every action's button is shown: none is pushed into the overflow menu.
+        for (QAction* act : bar->actions()) {
+            if (act->isSeparator())
+                continue;
+            QWidget* b = bar->widgetForAction(act);
+            QVERIFY(b);
+            QVERIFY2(b->isVisible(), qPrintable(act->text()));
+            QVERIFY2(b->geometry().right() <= bar->width(), qPrintable(act->text()));
+        }
+    }
+
+    void anImportedOrkIsNamedAfterItsFile()
+    {
+        MainWindow w;
+        w.setRecordsRecentFiles(false);
+        QVERIFY(w.openFile(kSimpleOrk));
+        QVERIFY2(w.windowTitle().startsWith("A simple model rocket.loft[*]"), qPrintable(w.windowTitle()));
+        QVERIFY(w.windowTitle().contains("A simple model rocket.ork"));
+        QCOMPARE(w.document()->filePath(), QString());  // Save must not overwrite the .ork
+        QCOMPARE(w.document()->suggestedPath(),
+                 QString(LOFT_SHARED_DIR "/openrocket/examples/A simple model rocket.loft"));
+        QTemporaryDir dir;
+        QVERIFY(w.saveAs(dir.filePath("mine.loft")));
+        QVERIFY(w.windowTitle().startsWith("mine.loft[*]"));
+        QVERIFY(!w.windowTitle().contains("imported"));
+    }
+
+    void screenshotsLeaveRecentFilesAlone()
+    {
+        RecentFiles recent;
+        QSettings().remove("files/recent");
+        QTemporaryDir dir;
+        MainWindow w;
+        ScreenshotRequest r;
+        r.file = dir.filePath("shot.png");
+        r.design = uitest::examplePath("estes-alpha-c6.loft");
+        r.monteCarloRuns = 20;
+        r.size = QSize(1024, 700);
+        QCOMPARE(takeScreenshot(w, r), 0);
+        QVERIFY(recent.paths().isEmpty());
+        // The settings show the count that was run, and the design is not marked modified.
+        QCOMPARE(w.document()->design().dispersion.get(DispersionSettings::Runs), 20.0);
+        QCOMPARE(long(w.monteCarloPanel()->runner()->last().result.runs.size()), 20L);
+        QVERIFY(!w.document()->isModified());
+        // Opening a file as a user does is remembered.
+        MainWindow user;
+        QVERIFY(user.openFile(uitest::examplePath("estes-alpha-c6.loft")));
+        QCOMPARE(recent.paths().size(), 1);
+    }
+};
+
+QTEST_MAIN(TestWindowEditing)
+#include "test_window_editing.moc"
