@@ -5,6 +5,7 @@
 #include "UnitSystem.h"
 #include "commands/RenameComponentCommand.h"
 #include "commands/SetPropertyCommand.h"
+#include "model/Assembly.h"
 #include "model/FinSet.h"
 #include "model/RecoveryDevice.h"
 
@@ -50,6 +51,15 @@ const Dependency kEnabledWhen[] = {
     {"constant_cd", "drag_model", SimulationOptions::DragConstant},
     {"deploy_altitude", "deploy_event", static_cast<double>(DeployEvent::Altitude)},
 };
+
+// What a part's mass and CG fields show while not overridden: a part's own computed mass (CG from
+// its fore end); for the rocket and a stage, everything in them (CG from their fore end).
+MassProperties computedMassOf(const Component& c)
+{
+    if (c.type() == ComponentType::Rocket || c.type() == ComponentType::Stage)
+        return massWithContents(c).shifted(-c.absoluteX());
+    return c.computedMass();
+}
 
 QString rangeText(const PropertySpec& spec)
 {
@@ -159,6 +169,9 @@ void PropertyEditor::rebuild()
             const QString name = nameEdit_->text().trimmed();
             if (comp && !name.isEmpty() && name.toStdString() != comp->name())
                 doc_->undoStack()->push(new RenameComponentCommand(doc_, target_->path, name));
+            // Committed: Ctrl+Z now undoes the rename in the document, not the typing.
+            if (nameEdit_)
+                nameEdit_->setModified(false);
         });
     }
     for (size_t i = 0; i < s->size(); ++i) {
@@ -229,10 +242,18 @@ void PropertyEditor::addRow(int index, int gridRow)
         auto* field = new QuantityField(body_);
         // Every number of the dispersion settings is itself a standard deviation: a 2 K sigma
         // is 2 degC, not -271 degC.
-        field->setUnit(unit, target_->kind == PropertyTarget::Dispersion);
-        field->setValidator([this, index](double si) {
+        const bool sigmaUnits = target_->kind == PropertyTarget::Dispersion;
+        field->setUnit(unit, sigmaUnits);
+        field->setValidator([this, index, unit, sigmaUnits](double si) {
             const PropertySet* ps = set();
-            return ps ? QString::fromStdString(ps->validate(index, si)) : QString();
+            if (!ps)
+                return QString();
+            // The bounds in the unit the field shows: "must be greater than 0 mm", not "0 m".
+            return QString::fromStdString(ps->validate(index, si, [&unit, sigmaUnits](double bound) {
+                const double shown = sigmaUnits ? unit.sigmaToDisplay(bound) : unit.toDisplay(bound);
+                const QString n = QString::number(shown, 'g', 6);
+                return (unit.symbol.isEmpty() ? n : n + QChar(0x00a0) + unit.symbol).toStdString();
+            }));
         });
         connect(field, &QuantityField::committed, this, [this, index](double si) { push(index, false, si); });
         row.editor = field;
@@ -317,6 +338,16 @@ void PropertyEditor::refreshValues()
             r.sigma->setValue(s->sigma(r.index));
         const bool enabled = r.enabledBy < 0 || s->get(r.enabledBy) == r.enabledValue;
         r.editor->setEnabled(enabled);
+        // A mass or CG that is not overridden shows what Loft computes (greyed: disabled).
+        if (!enabled && target_->kind == PropertyTarget::ComponentProps)
+            if (auto* f = qobject_cast<QuantityField*>(r.editor)) {
+                const std::string& key = s->specs()[static_cast<size_t>(r.index)].key;
+                if (key == "mass" || key == "cg")
+                    if (const Component* c = doc_->component(target_->path)) {
+                        const MassProperties m = computedMassOf(*c);
+                        f->setValue(key == "mass" ? m.mass_kg : m.cg_m);
+                    }
+            }
         if (r.sigma)
             r.sigma->setEnabled(enabled);
     }
