@@ -52,7 +52,7 @@ ComponentPath selectedMount(const QComboBox* combo)
 }
 
 void assignMotor(DesignDocument* doc, const std::string& motorRef, const ComponentPath& mount,
-                 const QString& motorName)
+                 const QString& motorName, std::optional<double> delay_s)
 {
     QUndoStack* stack = doc->undoStack();
     DesignDocument::ChangeBatch batch(doc);
@@ -69,6 +69,8 @@ void assignMotor(DesignDocument* doc, const std::string& motorRef, const Compone
         }
     }
     stack->push(new SetMotorCommand(doc, motorRef));
+    if (delay_s && *delay_s != doc->design().options.get(SimulationOptions::MotorDelay))
+        stack->push(new SetPropertyCommand(doc, PropertyTarget::options(), SimulationOptions::MotorDelay, false, *delay_s));
     stack->endMacro();
 }
 

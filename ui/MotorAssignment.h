@@ -6,6 +6,7 @@
 
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 class QComboBox;
@@ -19,8 +20,8 @@ std::vector<const Component*> motorMountCandidates(const Rocket& rocket);
 bool fillMountCombo(QComboBox* combo, const Rocket& rocket);
 ComponentPath selectedMount(const QComboBox* combo);
 
-// Pushes the macro "Assign motor X to <mount>".
+// Pushes the macro "Assign motor X to <mount>", with the ejection delay (s) when given.
 void assignMotor(DesignDocument* doc, const std::string& motorRef, const ComponentPath& mount,
-                 const QString& motorName);
+                 const QString& motorName, std::optional<double> delay_s = std::nullopt);
 
 } // namespace loft::ui

@@ -5,6 +5,10 @@
 #include "MotorPreview.h"
 #include "MotorTableModel.h"
 
+#include "commands/SetPropertyCommand.h"
+#include "model/Assembly.h"
+
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
@@ -72,6 +76,10 @@ MotorBrowser::MotorBrowser(DesignDocument* doc, const MotorLibrary* library, QWi
     filters->addWidget(diameter_);
     filters->addWidget(class_);
     filters->addWidget(maker_, 1);
+    fitsMount_ = new QCheckBox(tr("Fits the mount"), this);
+    fitsMount_->setChecked(true);
+    fitsMount_->setToolTip(tr("Only motors made for the chosen mount's bore; off: every diameter"));
+    filters->addWidget(fitsMount_);
 
     table_ = new QTableView(this);
     table_->setModel(proxy_);
@@ -92,6 +100,12 @@ MotorBrowser::MotorBrowser(DesignDocument* doc, const MotorLibrary* library, QWi
 
     mount_ = new QComboBox(this);
     fillMountCombo(mount_, doc->rocket());
+    delay_ = new QComboBox(this);
+    delay_->setToolTip(tr("The ejection delay of the motor (after burnout)"));
+    fit_ = new QLabel(this);
+    fit_->setStyleSheet(QStringLiteral("color: #c62828;"));
+    fit_->setWordWrap(true);
+    fit_->hide();
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Cancel, this);
     use_ = buttons->addButton(tr("Use motor"), QDialogButtonBox::AcceptRole);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -99,6 +113,8 @@ MotorBrowser::MotorBrowser(DesignDocument* doc, const MotorLibrary* library, QWi
     auto* bottom = new QHBoxLayout;
     bottom->addWidget(new QLabel(tr("Motor mount"), this));
     bottom->addWidget(mount_, 1);
+    bottom->addWidget(new QLabel(tr("Delay"), this));
+    bottom->addWidget(delay_);
     bottom->addWidget(buttons);
 
     auto* l = new QVBoxLayout(this);
@@ -112,6 +128,7 @@ MotorBrowser::MotorBrowser(DesignDocument* doc, const MotorLibrary* library, QWi
         warn->setStyleSheet(QStringLiteral("color: #c62828;"));
         l->addWidget(warn);
     }
+    l->addWidget(fit_);
     l->addLayout(bottom);
 
     connect(search_, &QLineEdit::textChanged, proxy_, &MotorFilterProxy::setSearch);
@@ -123,6 +140,33 @@ MotorBrowser::MotorBrowser(DesignDocument* doc, const MotorLibrary* library, QWi
             [this] { proxy_->setManufacturer(maker_->currentData().toString()); });
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &MotorBrowser::showSelected);
     connect(table_, &QTableView::doubleClicked, this, &MotorBrowser::accept);
+    connect(fitsMount_, &QCheckBox::toggled, this, &MotorBrowser::applyMountFilter);
+    connect(mount_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] {
+        applyMountFilter();
+        showSelected();
+    });
+    applyMountFilter();
+
+    // The design's motor, preselected (the same curve: digest, else id), shown even when it does
+    // not fit the mount filter.
+    if (const Motor* current = doc->motor()) {
+        for (int r = 0; r < model_->rowCount(); ++r) {
+            const Motor* m = model_->motorAt(r);
+            const bool same = !current->digest.empty() ? m->digest == current->digest : m->id() == current->id();
+            if (!same)
+                continue;
+            QModelIndex i = proxy_->mapFromSource(model_->index(r, 0));
+            if (!i.isValid()) {
+                fitsMount_->setChecked(false);
+                i = proxy_->mapFromSource(model_->index(r, 0));
+            }
+            if (i.isValid()) {
+                selectRow(i.row());
+                table_->scrollTo(i);
+            }
+            break;
+        }
+    }
     showSelected();
 }
 
@@ -143,11 +187,50 @@ const Motor* MotorBrowser::selectedMotor() const
     return i.isValid() ? model_->motorAt(proxy_->mapToSource(i).row()) : nullptr;
 }
 
+void MotorBrowser::applyMountFilter()
+{
+    const Component* mount = doc_->component(selectedMount(mount_));
+    const MotorMountInfo info = mount ? mountInfo(*mount) : MotorMountInfo{};
+    proxy_->setMountBore(fitsMount_->isChecked() && info.found ? 2 * info.innerRadius_m : 0);
+}
+
+QString MotorBrowser::fitWarning() const
+{
+    const Motor* m = selectedMotor();
+    const Component* mount = doc_->component(selectedMount(mount_));
+    if (!m || !mount)
+        return {};
+    QStringList why;
+    for (const std::string& p : motorFitProblems(mountInfo(*mount), m->diameter_m, m->length_m))
+        why << QString::fromStdString(p);
+    return why.join('\n');
+}
+
 void MotorBrowser::showSelected()
 {
     const Motor* m = selectedMotor();
     preview_->setMotor(m);
     use_->setEnabled(m && mount_->count() > 0);
+    const QString fit = fitWarning();
+    fit_->setText(fit.isEmpty() ? QString() : tr("Does not fit: %1").arg(fit));
+    fit_->setVisible(!fit.isEmpty());
+    // The delays this motor is sold with; the design's delay is kept when it lists none.
+    const double current = doc_->design().options.get(SimulationOptions::MotorDelay);
+    delay_->clear();
+    delay_->addItem(tr("Keep %1 s").arg(current), -1.0);
+    if (m)
+        for (double d : m->delays_s) {
+            if (d > 100)
+                continue;  // beyond the delay's valid range: not a real delay
+            delay_->addItem(tr("%1 s").arg(d), d);
+            if (d == current)
+                delay_->setCurrentIndex(delay_->count() - 1);
+        }
+    if (m && !m->delays_s.empty() && delay_->currentIndex() == 0) {
+        // The design's delay is not one this motor has: propose the motor's first listed delay.
+        delay_->setCurrentIndex(1);
+    }
+    delay_->setEnabled(delay_->count() > 1);
 }
 
 void MotorBrowser::accept()
@@ -155,7 +238,9 @@ void MotorBrowser::accept()
     const Motor* m = selectedMotor();
     if (!m || mount_->count() == 0)
         return;
-    assignMotor(doc_, m->id(), selectedMount(mount_), QString::fromStdString(m->designation));
+    const double delay = delay_->currentData().toDouble();
+    assignMotor(doc_, m->id(), selectedMount(mount_), QString::fromStdString(m->designation),
+                delay >= 0 ? std::optional<double>(delay) : std::nullopt);
     QDialog::accept();
 }
 

@@ -1,13 +1,19 @@
 #pragma once
 // Motor -> Choose from library: the bundled ThrustCurve.org library in a sortable table with a
 // search field and filters by diameter, impulse class and manufacturer; the selected motor's
-// thrust curve and summary; "Use motor" assigns it (library id) to the chosen mount.
+// thrust curve and summary; "Use motor" assigns it (library id) to the chosen mount, with the
+// ejection delay picked from the motor's listed delays.
+// By default only motors made for the chosen mount's bore are listed ("Fits the mount", off:
+// every diameter); the design's current motor is preselected; a motor wider or longer than the
+// mount is flagged under the preview; the Source column tells two curves of one motor apart.
 #include "DesignDocument.h"
 #include "motor/MotorLibrary.h"
 
 #include <QDialog>
 
+class QCheckBox;
 class QComboBox;
+class QLabel;
 class QLineEdit;
 class QPushButton;
 class QTableView;
@@ -28,6 +34,13 @@ public:
     QComboBox* diameterFilter() const { return diameter_; }
     QComboBox* classFilter() const { return class_; }
     QComboBox* manufacturerFilter() const { return maker_; }
+    QCheckBox* fitsMountFilter() const { return fitsMount_; }
+    QComboBox* mountChoice() const { return mount_; }
+    // The selected motor's listed delays (s) and "Keep the design's delay"; item data: the
+    // delay in s, or -1 to keep.
+    QComboBox* delayChoice() const { return delay_; }
+    // Why the selected motor does not fit the chosen mount; empty if it fits.
+    QString fitWarning() const;
     int visibleCount() const;
     void selectRow(int proxyRow);
     const Motor* selectedMotor() const;
@@ -36,6 +49,7 @@ public:
 
 private:
     void showSelected();
+    void applyMountFilter();
 
     DesignDocument* doc_;
     const MotorLibrary* library_;
@@ -48,6 +62,9 @@ private:
     QTableView* table_;
     MotorPreview* preview_;
     QComboBox* mount_;
+    QCheckBox* fitsMount_;
+    QComboBox* delay_;
+    QLabel* fit_;
     QPushButton* use_;
 };
 

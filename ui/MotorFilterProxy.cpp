@@ -35,6 +35,18 @@ void MotorFilterProxy::setManufacturer(const QString& m)
     invalidateFilter();
 }
 
+void MotorFilterProxy::setMountBore(double innerDiameter_m)
+{
+    bore_m_ = innerDiameter_m;
+    invalidateFilter();
+}
+
+bool MotorFilterProxy::fitsBore(double motorDiameter_m, double innerDiameter_m)
+{
+    // A 29 mm tube takes 29 mm motors; a 24 mm motor needs an adapter (a tube of its own).
+    return motorDiameter_m <= innerDiameter_m * 1.001 && motorDiameter_m >= innerDiameter_m - 0.002;
+}
+
 bool MotorFilterProxy::filterAcceptsRow(int row, const QModelIndex&) const
 {
     const auto* model = static_cast<const MotorTableModel*>(sourceModel());
@@ -42,6 +54,8 @@ bool MotorFilterProxy::filterAcceptsRow(int row, const QModelIndex&) const
     if (!m)
         return false;
     if (diameterMm_ > 0 && static_cast<int>(std::lround(m->diameter_m * 1000)) != diameterMm_)
+        return false;
+    if (bore_m_ > 0 && !fitsBore(m->diameter_m, bore_m_))
         return false;
     if (!class_.isEmpty() && QString::fromStdString(m->impulseClass()) != class_)
         return false;

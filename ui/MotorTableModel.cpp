@@ -1,5 +1,7 @@
 #include "MotorTableModel.h"
 
+#include <QFileInfo>
+
 namespace loft::ui {
 
 MotorTableModel::MotorTableModel(QObject* parent) : QAbstractTableModel(parent) {}
@@ -26,11 +28,21 @@ int MotorTableModel::columnCount(const QModelIndex& parent) const
     return parent.isValid() ? 0 : ColumnCount;
 }
 
+QString MotorTableModel::sourceText(const Motor& m)
+{
+    const QString file = QFileInfo(QString::fromStdString(m.sourceFile)).fileName();
+    const QString digest = QString::fromStdString(m.digest.substr(0, 8));
+    return digest.isEmpty() ? tr("%1, %2 points").arg(file).arg(m.time_s.size())
+                            : tr("%1, curve %2, %3 points").arg(file, digest).arg(m.time_s.size());
+}
+
 QVariant MotorTableModel::data(const QModelIndex& index, int role) const
 {
     const Motor* m = motorAt(index.row());
     if (!m || !index.isValid())
         return {};
+    if (role == Qt::ToolTipRole && index.column() == Source)
+        return QString::fromStdString(m->sourceFile + (m->digest.empty() ? "" : "\ndigest " + m->digest));
     if (role == MotorRole)
         return QVariant::fromValue(static_cast<const void*>(m));
     const auto col = static_cast<Column>(index.column());
@@ -60,6 +72,7 @@ QVariant MotorTableModel::data(const QModelIndex& index, int role) const
     case AverageThrust: return QString::number(m->averageThrust_n(), 'f', 1);
     case BurnTime: return QString::number(m->burnTime_s(), 'f', 2);
     case Type: return QString::fromStdString(m->motorType);
+    case Source: return sourceText(*m);
     case ColumnCount: break;
     }
     return {};
@@ -80,6 +93,7 @@ QVariant MotorTableModel::headerData(int section, Qt::Orientation o, int role) c
     case AverageThrust: return tr("Avg. thrust (N)");
     case BurnTime: return tr("Burn (s)");
     case Type: return tr("Type");
+    case Source: return tr("Source");
     default: return {};
     }
 }

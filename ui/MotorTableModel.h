@@ -1,6 +1,7 @@
 #pragma once
 // Table of motors (the bundled library or any list): maker, designation, common name, class,
-// diameter, length, total impulse, average thrust, burn time, type. Qt::UserRole gives the
+// diameter, length, total impulse, average thrust, burn time, type, source (the file and the
+// curve's digest, which tell apart two curves of one motor). Qt::UserRole gives the
 // sortable number of numeric columns; MotorRole the const Motor*.
 #include "motor/Motor.h"
 
@@ -14,13 +15,15 @@ class MotorTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
     enum Column { Manufacturer, Designation, CommonName, Class, Diameter, Length, TotalImpulse,
-                  AverageThrust, BurnTime, Type, ColumnCount };
+                  AverageThrust, BurnTime, Type, Source, ColumnCount };
     static constexpr int MotorRole = Qt::UserRole + 1;
 
     explicit MotorTableModel(QObject* parent = nullptr);
     // The motors must outlive the model (the bundled library lives for the whole program).
     void setMotors(std::vector<const Motor*> motors);
     const Motor* motorAt(int row) const;
+    // "thrustcurve-library.eng, curve 9981797b, 23 points".
+    static QString sourceText(const Motor& m);
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;

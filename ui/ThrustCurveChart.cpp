@@ -1,5 +1,7 @@
 #include "ThrustCurveChart.h"
 
+#include "ChartAxes.h"
+
 #include <QChart>
 #include <QLineSeries>
 #include <QValueAxis>
@@ -40,12 +42,9 @@ void ThrustCurveChart::setMotor(const Motor* motor)
     avg->setPen(dashed);
     c->addSeries(thrust);
     c->addSeries(avg);
-    auto* x = new QValueAxis;
-    x->setTitleText(tr("Time (s)"));
-    x->setRange(0, std::max(1e-3, motor->burnTime_s() * 1.05));
-    auto* y = new QValueAxis;
-    y->setTitleText(tr("Thrust (N)"));
-    y->setRange(0, std::max(1e-3, motor->maxThrust_n() * 1.1));
+    // Round ticks (0, 200, 400 N rather than 0, 183.7, 367.4 N).
+    QValueAxis* x = makeValueAxis(tr("Time (s)"), 0, std::max(1e-3, motor->burnTime_s() * 1.02));
+    QValueAxis* y = makeValueAxis(tr("Thrust (N)"), 0, std::max(1e-3, motor->maxThrust_n() * 1.05));
     c->addAxis(x, Qt::AlignBottom);
     c->addAxis(y, Qt::AlignLeft);
     for (QAbstractSeries* s : c->series()) {

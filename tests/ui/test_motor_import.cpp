@@ -13,6 +13,7 @@
 #include <QFile>
 #include <QLineEdit>
 #include <QTemporaryDir>
+#include <QCheckBox>
 #include <QtTest>
 
 using namespace loft;
@@ -67,8 +68,9 @@ private slots:
         QCOMPARE(dialog.summary()->text("max_thrust"), QString("100.0 N"));
         QCOMPARE(dialog.summary()->text("burn_time"), QString("1.000 s"));
         QCOMPARE(dialog.summary()->text("class"), QString("T50  (F class)"));
-        QCOMPARE(dialog.summary()->text("propellant_mass"), QString("50.0 g"));
-        QCOMPARE(dialog.summary()->text("total_mass"), QString("100.0 g"));
+        // Masses come from UnitSystem::format: number and unit joined by a non-breaking space.
+        QCOMPARE(dialog.summary()->text("propellant_mass"), QString("50.0\u00a0g"));
+        QCOMPARE(dialog.summary()->text("total_mass"), QString("100.0\u00a0g"));
         QCOMPARE(dialog.motorRef(), path.toStdString());
 
         QCOMPARE(dialog.mountCombo()->count(), 1);  // the body tube
@@ -121,6 +123,7 @@ private slots:
         DesignDocument doc;
         doc.resetDesign(uitest::finlessRocket(), QString());
         MotorBrowser browser(&doc);
+        browser.fitsMountFilter()->setChecked(false);  // every diameter (the default fits the mount)
         const int all = browser.visibleCount();
         QVERIFY2(all > 1000, "the bundled library holds about 1400 motors");
         browser.classFilter()->setCurrentIndex(browser.classFilter()->findData(QString("K")));
