@@ -2,6 +2,7 @@
 
 #include "ChartAxes.h"
 #include "EqualAspectChartView.h"
+#include "ExplorableChartView.h"
 #include "UnitSystem.h"
 
 #include <QChart>
@@ -140,7 +141,8 @@ FlightCharts::FlightCharts(QWidget* parent) : QWidget(parent), tabs_(new QTabWid
     const char* names[ChartCount] = {QT_TR_NOOP("Altitude, velocity, acceleration"), QT_TR_NOOP("Ground track"),
                                      QT_TR_NOOP("Downrange"), QT_TR_NOOP("Any column")};
     for (int i = 0; i < ChartCount; ++i) {
-        views_[i] = i == GroundTrack ? new EqualAspectChartView(this) : new QChartView(this);
+        views_[i] = i == GroundTrack ? static_cast<QChartView*>(new EqualAspectChartView(this))
+                                     : new ExplorableChartView(this);
         views_[i]->setRenderHint(QPainter::Antialiasing);
         views_[i]->setObjectName(QStringLiteral("chart%1").arg(i));
     }
@@ -149,9 +151,12 @@ FlightCharts::FlightCharts(QWidget* parent) : QWidget(parent), tabs_(new QTabWid
 
     customX_ = new QComboBox(this);
     customY_ = new QComboBox(this);
+    customY2_ = new QComboBox(this);
+    customY2_->addItem(tr("nothing"), QString());
     for (const auto& c : FlightTimeSeries::columns()) {
         customX_->addItem(tr(c.label), QString::fromLatin1(c.key));
         customY_->addItem(tr(c.label), QString::fromLatin1(c.key));
+        customY2_->addItem(tr(c.label), QString::fromLatin1(c.key));
     }
     customX_->setCurrentIndex(0);
     customY_->setCurrentIndex(std::max(0, customY_->findData(QStringLiteral("mach"))));
@@ -162,6 +167,8 @@ FlightCharts::FlightCharts(QWidget* parent) : QWidget(parent), tabs_(new QTabWid
     pick->addWidget(customY_);
     pick->addWidget(new QLabel(tr("against"), customPage));
     pick->addWidget(customX_);
+    pick->addWidget(new QLabel(tr("right axis"), customPage));
+    pick->addWidget(customY2_);
     pick->addStretch(1);
     cl->addLayout(pick);
     cl->addWidget(views_[Custom], 1);
@@ -173,6 +180,7 @@ FlightCharts::FlightCharts(QWidget* parent) : QWidget(parent), tabs_(new QTabWid
     };
     connect(customX_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, customChanged);
     connect(customY_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, customChanged);
+    connect(customY2_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, customChanged);
     connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) {
         if (i >= 0 && i < ChartCount)
             ensureBuilt(static_cast<Chart>(i));
@@ -326,35 +334,50 @@ void FlightCharts::buildProfile()
     }
 
     // Event markers: a dashed vertical line per event and a dot on the altitude curve, one
-    // legend entry per kind of event.
+    // legend entry per kind of event, and per recovery device for deployments (drogue and main
+    // each in a colour of their own).
     const DisplayUnit ua = columnUnit(cols[static_cast<size_t>(alt)]);
+    const QColor deploymentColours[] = {QColor(120, 40, 170), QColor(0, 140, 150), QColor(210, 50, 140),
+                                        QColor(110, 110, 20)};
     for (const EventStyle& style : kEvents) {
-        QScatterSeries* dots = nullptr;
-        for (const FlightEvent& e : result_.events) {
-            if (e.type != style.type)
-                continue;
-            if (!dots) {
-                dots = new QScatterSeries;
-                dots->setName(tr(style.label));
-                dots->setColor(style.color);
-                dots->setBorderColor(Qt::white);
-                dots->setMarkerSize(10);
-            }
-            dots->append(e.time_s, ua.toDisplay(e.altitude_m));
-            auto* line = new QLineSeries;
-            line->setName(tr(style.label) + QStringLiteral(" line"));
-            line->append(e.time_s, yLeft->min());
-            line->append(e.time_s, yLeft->max());
-            QPen pen(style.color, 1, Qt::DashLine);
-            line->setPen(pen);
-            chart->addSeries(line);
-            attach(line, xAxis, yLeft);
-            for (QLegendMarker* m : chart->legend()->markers(line))
-                m->setVisible(false);
+        std::vector<std::string> groups{std::string()};
+        if (std::strcmp(style.type, "deployment") == 0) {
+            groups.clear();
+            for (const FlightEvent& e : result_.events)
+                if (e.type == style.type && std::find(groups.begin(), groups.end(), e.name) == groups.end())
+                    groups.push_back(e.name);
         }
-        if (dots) {
-            chart->addSeries(dots);
-            attach(dots, xAxis, yLeft);
+        for (size_t g = 0; g < groups.size(); ++g) {
+            const bool perDevice = !groups[g].empty();
+            const QColor colour = perDevice ? deploymentColours[g % std::size(deploymentColours)] : style.color;
+            const QString label = perDevice ? tr("%1: %2").arg(tr(style.label), QString::fromStdString(groups[g]))
+                                            : tr(style.label);
+            QScatterSeries* dots = nullptr;
+            for (const FlightEvent& e : result_.events) {
+                if (e.type != style.type || (perDevice && e.name != groups[g]))
+                    continue;
+                if (!dots) {
+                    dots = new QScatterSeries;
+                    dots->setName(label);
+                    dots->setColor(colour);
+                    dots->setBorderColor(Qt::white);
+                    dots->setMarkerSize(10);
+                }
+                dots->append(e.time_s, ua.toDisplay(e.altitude_m));
+                auto* line = new QLineSeries;
+                line->setName(label + QStringLiteral(" line"));
+                line->append(e.time_s, yLeft->min());
+                line->append(e.time_s, yLeft->max());
+                line->setPen(QPen(colour, 1, Qt::DashLine));
+                chart->addSeries(line);
+                attach(line, xAxis, yLeft);
+                for (QLegendMarker* m : chart->legend()->markers(line))
+                    m->setVisible(false);
+            }
+            if (dots) {
+                chart->addSeries(dots);
+                attach(dots, xAxis, yLeft);
+            }
         }
     }
 }
@@ -422,14 +445,29 @@ void FlightCharts::buildCustom()
     QLineSeries* s = columnSeries(xc, yc, tr(cols[static_cast<size_t>(yc)].label));
     s->setPen(QPen(QColor(25, 90, 170), 2));
     chart->addSeries(s);
-    chart->legend()->hide();
     Range x, y;
     for (const QPointF& p : s->points()) {
         x.add(p.x());
         y.add(p.y());
     }
-    attach(s, addAxis(chart.chart(), Qt::AlignBottom, axisTitle(cols[static_cast<size_t>(xc)]), x.lo, x.hi),
-           addAxis(chart.chart(), Qt::AlignLeft, axisTitle(cols[static_cast<size_t>(yc)]), y.lo, y.hi));
+    QValueAxis* xAxis = addAxis(chart.chart(), Qt::AlignBottom, axisTitle(cols[static_cast<size_t>(xc)]), x.lo, x.hi);
+    attach(s, xAxis, addAxis(chart.chart(), Qt::AlignLeft, axisTitle(cols[static_cast<size_t>(yc)]), y.lo, y.hi));
+    const int y2 = series_.columnIndex(customY2_->currentData().toString().toStdString());
+    if (y2 < 0) {
+        chart->legend()->hide();
+        return;
+    }
+    QLineSeries* s2 = columnSeries(xc, y2, tr(cols[static_cast<size_t>(y2)].label));
+    s2->setPen(QPen(QColor(200, 90, 20), 1.6));
+    chart->addSeries(s2);
+    Range r2;
+    r2.add(s2);
+    QValueAxis* right = addAxis(chart.chart(), Qt::AlignRight, axisTitle(cols[static_cast<size_t>(y2)]), r2.lo, r2.hi);
+    right->setGridLineVisible(false);
+    attach(s2, xAxis, right);
+    chart->setTitle(tr("%1 and %2 against %3")
+                        .arg(tr(cols[static_cast<size_t>(yc)].label), tr(cols[static_cast<size_t>(y2)].label),
+                             tr(cols[static_cast<size_t>(xc)].label)));
 }
 
 } // namespace loft::ui

@@ -4,8 +4,10 @@
 //                 against time, with markers at burnout, apogee, each deployment and ground hit;
 //   Ground track - east against north, seen from above, with the launch site and landing point;
 //   Downrange   - altitude against downrange distance;
-//   Custom      - any time-series column against any other (FlightTimeSeries::columns()).
-// Values are shown in the current display units. Charts are built when first shown (the
+//   Custom      - any time-series column against any other (FlightTimeSeries::columns()), and
+//                 optionally a second column on a right-hand axis, as OpenRocket's plot dialog.
+// The profile, downrange and any-column charts zoom (rubber band, wheel), pan and reset, with a
+// hover readout of the values (ExplorableChartView). Values are shown in the current display units. Charts are built when first shown (the
 // current tab at once, the others when their tab is opened), so a new result costs the UI
 // thread one chart, not four.
 #include "sim/FlightResult.h"
@@ -38,6 +40,8 @@ public:
     void showChart(Chart c);
     QComboBox* customX() const { return customX_; }
     QComboBox* customY() const { return customY_; }
+    // The right-hand axis' column; item 0 is "none".
+    QComboBox* customY2() const { return customY2_; }
     // Number of points of the series named `name` in chart `c` (-1 if there is none).
     int pointCount(Chart c, const QString& name) const;
     // Largest y of that series (NaN if there is none).
@@ -59,6 +63,7 @@ private:
     QChartView* views_[ChartCount];
     QComboBox* customX_;
     QComboBox* customY_;
+    QComboBox* customY2_;
     mutable bool dirty_[ChartCount] = {true, true, true, true};
 };
 

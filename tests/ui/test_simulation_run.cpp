@@ -71,7 +71,10 @@ private slots:
         QCOMPARE(shownMaxAlt, coreMaxAlt);  // metric display: metres, unscaled
         QCOMPARE(charts->pointCount(FlightCharts::Profile, "Apogee"), 1);
         QVERIFY(charts->pointCount(FlightCharts::Profile, "Burnout") == 1);
-        QVERIFY(charts->pointCount(FlightCharts::Profile, "Deployment") >= 1);
+        // Each recovery device's deployments have a marker series (and colour) of their own.
+        QVERIFY(!core.deployments.empty());
+        for (const auto& d : core.deployments)
+            QVERIFY(charts->pointCount(FlightCharts::Profile, "Deployment: " + QString::fromStdString(d.name)) >= 1);
         QVERIFY(charts->pointCount(FlightCharts::GroundTrack, "Track") >= expected / 2);
         // The ground track's axes show the whole track and the launch site, at one scale.
         charts->showChart(FlightCharts::GroundTrack);
@@ -110,10 +113,10 @@ private slots:
         QVERIFY(pick <= core.optimumDelay_s());
         QVERIFY2(s->text("optimum_delay").startsWith(FlightSummaryView::formatValue("time_to_apogee", core.optimumDelay_s())),
                  qPrintable(s->text("optimum_delay")));
-        QVERIFY2(s->text("optimum_delay").contains(QString(": %1 s, ").arg(pick)), qPrintable(s->text("optimum_delay")));
+        QVERIFY2(s->text("optimum_delay").contains(QString(": %1\u00a0s, ").arg(pick)), qPrintable(s->text("optimum_delay")));
         QVERIFY(s->text("optimum_delay").contains("before apogee"));
-        // The formatting itself: metres with two decimals.
-        QCOMPARE(FlightSummaryView::formatValue("apogee", 1234.567), QString("1234.57 m"));
+        // The formatting itself: metres with two decimals, joined by a non-breaking space.
+        QCOMPARE(FlightSummaryView::formatValue("apogee", 1234.567), QString("1234.57\u00a0m"));
     }
 
     void eventLoopStaysResponsive()
