@@ -27,25 +27,25 @@ std::vector<InternalPart> collectInternalParts(const Rocket& rocket)
         switch (c.type()) {
         case T::InnerTube: {
             const auto& t = static_cast<const InnerTube&>(c);
-            parts.push_back({c.type(), x, t.length(), t.outerRadius(), t.innerRadius()});
+            parts.push_back({&c, c.type(), x, t.length(), t.outerRadius(), t.innerRadius()});
             break;
         }
         case T::CenteringRing: {
             const auto& r = static_cast<const CenteringRing&>(c);
-            parts.push_back({c.type(), x, r.length(), r.outerRadius(), r.innerRadius()});
+            parts.push_back({&c, c.type(), x, r.length(), r.outerRadius(), r.innerRadius()});
             break;
         }
         case T::Bulkhead: {
             const auto& b = static_cast<const Bulkhead&>(c);
-            parts.push_back({c.type(), x, b.length(), b.outerRadius(), 0});
+            parts.push_back({&c, c.type(), x, b.length(), b.outerRadius(), 0});
             break;
         }
         case T::MassComponent:
-            parts.push_back({c.type(), x, c.length(), c.prop(MassComponent::Radius), 0});
+            parts.push_back({&c, c.type(), x, c.length(), c.prop(MassComponent::Radius), 0});
             break;
         case T::Parachute:
         case T::Streamer:
-            parts.push_back({c.type(), x, c.length(), std::min(c.prop(RecoveryDevice::PackedRadius),
+            parts.push_back({&c, c.type(), x, c.length(), std::min(c.prop(RecoveryDevice::PackedRadius),
                                                                parentInner > 0 ? parentInner : 1e9), 0});
             break;
         default: break;

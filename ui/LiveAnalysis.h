@@ -19,6 +19,7 @@ namespace loft::ui {
 
 // A part drawn inside the body (dashed) in the profile view.
 struct InternalPart {
+    const Component* component;  // valid until the next edit of the design
     ComponentType type;
     double x0_m, length_m;
     double outerRadius_m, innerRadius_m;  // inner 0 for solid parts
@@ -44,6 +45,7 @@ public:
     explicit LiveAnalysis(DesignDocument* doc, QObject* parent = nullptr);
 
     const DesignAnalysis& current() const { return analysis_; }
+    DesignDocument* document() const { return doc_; }
     double mach() const { return analysis_.mach; }
     void setMach(double mach);
     double lastComputeMs() const { return lastMs_; }
