@@ -21,6 +21,8 @@
 #include <QToolButton>
 #include <QtTest>
 
+#include <cmath>
+
 using namespace loft;
 using namespace loft::ui;
 
@@ -87,6 +89,36 @@ private slots:
         QCOMPARE(QString::fromStdString(w.document()->rocket().child(0)->child(1)->name()), QString("Airframe"));
         QTest::keyClick(name, Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(QString::fromStdString(w.document()->rocket().child(0)->child(1)->name()), QString("Body tube"));
+    }
+
+    // Not overridden, a part's mass and CG fields show what Loft computes, greyed (disabled);
+    // the rocket's show the whole rocket's.
+    void computedMassAndCgAreShownGreyed()
+    {
+        MainWindow w;
+        w.document()->resetDesign(uitest::finlessRocket(), QString());
+        const Component* tube = w.document()->rocket().child(0)->child(1);
+        w.editorPage()->select(pathOf(*tube));
+        PropertyEditor* form = w.editorPage()->propertyEditor();
+        auto* mass = qobject_cast<QuantityField*>(form->editorFor("mass"));
+        auto* cg = qobject_cast<QuantityField*>(form->editorFor("cg"));
+        QVERIFY(mass && cg);
+        QVERIFY(!mass->isEnabled() && !cg->isEnabled());
+        // A thin-walled tube: rho * pi * (Ro^2 - Ri^2) * L, its CG at half its length.
+        const double ro = tube->prop(BodyTube::OuterRadius), ri = ro - tube->prop(BodyTube::Thickness);
+        const double expected = tube->prop(Component::DensityP) * M_PI * (ro * ro - ri * ri) * tube->prop(BodyTube::Length);
+        QVERIFY(expected > 0);
+        QVERIFY2(std::abs(mass->value() - expected) < 1e-9, qPrintable(QString::number(mass->value())));
+        QVERIFY(std::abs(cg->value() - 0.3) < 1e-12);
+        QCOMPARE(mass->lineEdit()->text(), QString::number(expected * 1000, 'g', 6));  // grams
+
+        // The rocket: nose cone and tube together, CG from the nose tip.
+        w.editorPage()->select({});
+        mass = qobject_cast<QuantityField*>(form->editorFor("mass"));
+        QVERIFY(mass && !mass->isEnabled());
+        const Component* nose = w.document()->rocket().child(0)->child(0);
+        const double total = nose->computedMass().mass_kg + expected;
+        QVERIFY(std::abs(mass->value() - total) < 1e-9);
     }
 
     void addActionsAreDisabledWhereTheyCannotAct()
