@@ -55,7 +55,7 @@ DesignEditorPage::DesignEditorPage(DesignDocument* doc, QWidget* parent) : QWidg
 
     editor_ = new PropertyEditor(doc, this);
     QScrollArea* editorScroll = scrollArea(editor_, this);
-    editorScroll->setMinimumWidth(300);
+    editorScroll->setMinimumWidth(280);
 
     analysis_ = new LiveAnalysis(doc, this);
     stability_ = new StabilityPanel(analysis_, this);
@@ -74,7 +74,8 @@ DesignEditorPage::DesignEditorPage(DesignDocument* doc, QWidget* parent) : QWidg
     top->addWidget(boxed(tr("Properties"), editorScroll, top));
     // Scrolls rather than forcing the window taller (the window works at 1024 x 700).
     top->addWidget(boxed(tr("Stability"), scrollArea(stability_, top), top));
-    top->setStretchFactor(0, 2);
+    // The tree gets as much room as the form: part names are not cut at 1024 px.
+    top->setStretchFactor(0, 3);
     top->setStretchFactor(1, 3);
     top->setStretchFactor(2, 2);
     auto* split = new QSplitter(Qt::Vertical, this);

@@ -3,9 +3,8 @@
 #include "LiveFlight.h"
 
 #include <QFileInfo>
-#include <QHeaderView>
 #include <QLabel>
-#include <QTreeWidget>
+#include <QScrollArea>
 #include <QVBoxLayout>
 
 namespace loft::ui {
@@ -28,19 +27,18 @@ WarningsList::WarningsList(DesignDocument* doc, LiveFlight* live, QWidget* paren
     l->setSpacing(2);
     title_ = new QLabel(this);
     title_->setStyleSheet(QStringLiteral("color: #e65100; font-weight: bold;"));
-    table_ = new QTreeWidget(this);
-    table_->setColumnCount(3);
-    table_->setHeaderLabels({tr("Part"), tr("Where"), tr("Warning")});
-    table_->setRootIsDecorated(false);
-    table_->setWordWrap(true);
-    table_->setUniformRowHeights(false);
-    table_->setSelectionMode(QAbstractItemView::NoSelection);
-    table_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
-    table_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
-    table_->header()->setStretchLastSection(true);
-    table_->setMaximumHeight(150);
+    text_ = new QLabel(this);
+    text_->setWordWrap(true);
+    text_->setTextFormat(Qt::RichText);
+    text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    text_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(text_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setMaximumHeight(110);
     l->addWidget(title_);
-    l->addWidget(table_);
+    l->addWidget(scroll);
     connect(doc, &DesignDocument::resetDone, this, &WarningsList::refresh);
     connect(live, &LiveFlight::updated, this, &WarningsList::refresh);
     refresh();
@@ -63,11 +61,14 @@ void WarningsList::refresh()
                                                                            ? failureKey(o.result.failure)
                                                                            : o.result.failureMessage))});
     }
-    table_->clear();
+    QStringList lines;
     for (const Entry& e : entries_) {
-        auto* item = new QTreeWidgetItem(table_, {e.part, e.source, e.message});
-        item->setToolTip(2, e.message);
+        QString where = e.part.toHtmlEscaped();
+        if (!e.source.isEmpty())
+            where += QStringLiteral(" <span style='color:#777'>(%1)</span>").arg(e.source.toHtmlEscaped());
+        lines << QStringLiteral("<b>%1</b>: %2").arg(where, e.message.toHtmlEscaped());
     }
+    text_->setText(lines.join(QStringLiteral("<br>")));
     title_->setText(tr("%n warning(s)", "", static_cast<int>(entries_.size())));
     setVisible(!entries_.isEmpty());
 }

@@ -3,14 +3,14 @@
 // of reading its file (DesignDocument::fileWarnings(), until another design is opened) and those
 // of setting up and flying its current state (LiveFlight: a motor wider or longer than its
 // mount, a table column ignored, a failed flight), which go away with the edit that removes their
-// cause. One row per warning: the part (or field) it concerns, where it comes from (file and line,
-// when known) and the message. Hidden while there is nothing to say.
+// cause. One line per warning, word-wrapped to the page's width: the part (or field) it concerns,
+// where it comes from (file and line, when known) and the message. Hidden while there is nothing
+// to say.
 #include "DesignDocument.h"
 
 #include <QWidget>
 
 class QLabel;
-class QTreeWidget;
 
 namespace loft::ui {
 
@@ -27,7 +27,8 @@ public:
         QString message;
     };
     const QList<Entry>& entries() const { return entries_; }
-    QTreeWidget* table() const { return table_; }
+    // The shown text (one paragraph per entry).
+    QLabel* textLabel() const { return text_; }
 
 private:
     void refresh();
@@ -35,7 +36,7 @@ private:
     DesignDocument* doc_;
     LiveFlight* live_;
     QLabel* title_;
-    QTreeWidget* table_;
+    QLabel* text_;
     QList<Entry> entries_;
 };
 

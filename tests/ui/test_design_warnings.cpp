@@ -14,7 +14,7 @@
 #include "model/Assembly.h"
 #include "model/BodyTube.h"
 
-#include <QTreeWidget>
+#include <QLabel>
 #include <QtTest>
 
 using namespace loft;
@@ -51,7 +51,6 @@ private slots:
             QVERIFY(list);
             QVERIFY(!list->isHidden());
             QVERIFY(list->entries().size() >= int(reference.size()));
-            QCOMPARE(list->table()->topLevelItemCount(), list->entries().size());
             // In the file's order, first: each with its part (field), line and message.
             for (size_t i = 0; i < reference.size(); ++i) {
                 const auto& e = list->entries()[int(i)];
@@ -59,7 +58,7 @@ private slots:
                 QCOMPARE(e.message, QString::fromStdString(reference[i].message));
                 if (reference[i].where.line > 0)
                     QVERIFY2(e.source.endsWith(QStringLiteral(":%1").arg(reference[i].where.line)), qPrintable(e.source));
-                QCOMPARE(list->table()->topLevelItem(int(i))->text(2), e.message);
+                QVERIFY(list->textLabel()->text().contains(e.message.toHtmlEscaped()));
             }
         }
         // Another design without warnings replaces them.
