@@ -33,6 +33,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QScreen>
 #include <QPainter>
 #include <QSettings>
 #include <QStatusBar>
@@ -102,7 +103,11 @@ MainWindow::MainWindow(QWidget* parent)
                                              .arg(o.result.cancelled ? tr(" (cancelled)") : QString())
                                        : tr("Monte Carlo could not run"), 5000);
     });
-    resize(1400, 900);
+    // No bigger than the screen: on a 1024 x 700 display the window opens fitting it.
+    QSize size(1400, 900);
+    if (const QScreen* sc = screen())
+        size = size.boundedTo(sc->availableGeometry().size());
+    resize(size);
     updateTitle();
 }
 
