@@ -304,6 +304,9 @@ void FlightCharts::buildProfile()
     QLineSeries* accel = az >= 0 ? columnSeries(t, az, tr("Vertical acceleration")) : nullptr;
     altitude->setPen(QPen(QColor(25, 90, 170), 2));
     chart->addSeries(altitude);
+    // Three curves and up to six kinds of event: one legend entry a line, on the right, where
+    // every name fits (below the chart they were elided to "Depl...").
+    chart->legend()->setAlignment(Qt::AlignRight);
     Range left, right, time;
     left.add(altitude);
     left.add(0.0);
