@@ -52,7 +52,7 @@ ComponentPath selectedMount(const QComboBox* combo)
 }
 
 void assignMotor(DesignDocument* doc, const std::string& motorRef, const ComponentPath& mount,
-                 const QString& motorName, const MotorSettings* settings)
+                 const QString& motorName, const MotorSettings* settings, std::optional<double> delay_s)
 {
     QUndoStack* stack = doc->undoStack();
     DesignDocument::ChangeBatch batch(doc);
@@ -71,6 +71,8 @@ void assignMotor(DesignDocument* doc, const std::string& motorRef, const Compone
     // The design's motor numbers describe the motor they were entered for: a new motor starts
     // from its own file unless the caller gives numbers for it.
     stack->push(new SetMotorCommand(doc, motorRef, settings ? *settings : MotorSettings{}));
+    if (delay_s && *delay_s != doc->design().options.get(SimulationOptions::MotorDelay))
+        stack->push(new SetPropertyCommand(doc, PropertyTarget::options(), SimulationOptions::MotorDelay, false, *delay_s));
     stack->endMacro();
 }
 

@@ -6,6 +6,7 @@
 
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 class QComboBox;
@@ -20,8 +21,10 @@ bool fillMountCombo(QComboBox* combo, const Rocket& rocket);
 ComponentPath selectedMount(const QComboBox* combo);
 
 // Pushes the macro "Assign motor X to <mount>". The design's own motor numbers (they describe the
-// previous motor) are replaced by `settings`, or cleared when none are given, in the same step.
+// previous motor) are replaced by `settings`, or cleared when none are given, in the same step;
+// the ejection delay (s) is set too when given.
 void assignMotor(DesignDocument* doc, const std::string& motorRef, const ComponentPath& mount,
-                 const QString& motorName, const MotorSettings* settings = nullptr);
+                 const QString& motorName, const MotorSettings* settings = nullptr,
+                 std::optional<double> delay_s = std::nullopt);
 
 } // namespace loft::ui
