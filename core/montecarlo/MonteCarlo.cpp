@@ -1,16 +1,12 @@
 #include "montecarlo/MonteCarlo.h"
 
-#include "io/LoftNumbers.h"
 #include "montecarlo/DrawSetup.h"
 #include "sim/FlightSimulator.h"
-#include "util/AtomicFile.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <mutex>
-#include <ostream>
 #include <thread>
 
 namespace loft {
@@ -193,10 +189,12 @@ void summarizeMonteCarlo(MonteCarloResult& r)
     for (size_t k = 0; k < r.inputs.size(); ++k) {
         if (r.inputs[k].distribution != "normal")
             continue;
+        // In file units, as the samples CSV holds them (MonteCarlo.h: merged shards match).
+        const double scale = fileScale(r.inputs[k].quantity);
         std::vector<double> x;
         x.reserve(ok.size());
         for (const RunRecord* run : ok)
-            x.push_back(k < run->inputs.size() ? run->inputs[k] : 0.0);
+            x.push_back(k < run->inputs.size() ? run->inputs[k] * scale : 0.0);
         const double vx = sampleCovariance(x, x);
         if (!(vx > 0))
             continue;
@@ -223,6 +221,8 @@ MonteCarloResult runMonteCarlo(const Design& design, const MonteCarloSettings& s
     const Clock::time_point t0 = Clock::now();
     if (settings.runs < 1)
         throw InputError({design.sourcePath, 0, "runs"}, "the number of Monte Carlo runs must be at least 1");
+    if (settings.firstRun < 0)
+        throw InputError({design.sourcePath, 0, "first run"}, "the first run index must be at least 0");
 
     MonteCarloResult result;
     result.settings = settings;
@@ -259,7 +259,7 @@ MonteCarloResult runMonteCarlo(const Design& design, const MonteCarloSettings& s
             const long i = next.fetch_add(1);
             if (i >= n)
                 return;
-            RunOutcome o = flyRun(ctx, i);
+            RunOutcome o = flyRun(ctx, settings.firstRun + i);
             if (o.interrupted)
                 return;
             slots[static_cast<size_t>(i)] = std::move(o.record);
@@ -295,59 +295,6 @@ MonteCarloResult runMonteCarlo(const Design& design, const MonteCarloSettings& s
     if (progress)
         report(static_cast<long>(result.runs.size()));
     return result;
-}
-
-namespace {
-
-std::string csvField(const std::string& s)
-{
-    if (s.find_first_of(",\"\n\r") == std::string::npos)
-        return s;
-    std::string q = "\"";
-    for (char c : s) {
-        if (c == '"')
-            q += '"';
-        q += c;
-    }
-    return q + "\"";
-}
-
-std::string header(const std::string& key, const char* unit)
-{
-    return unit[0] ? key + " (" + unit + ")" : key;
-}
-
-} // namespace
-
-void writeSamplesCsv(const MonteCarloResult& r, std::ostream& out)
-{
-    std::string line = "run,ok,failure";
-    for (const InputInfo& in : r.inputs)
-        line += "," + csvField(header(in.key, fileUnit(in.quantity)));
-    for (const MonteCarloOutput& o : monteCarloOutputs())
-        line += "," + header(o.csvKey, o.unit);
-    out << line << "\n";
-    for (const RunRecord& run : r.runs) {
-        line = std::to_string(run.index) + (run.ok ? ",1," : ",0,") + csvField(run.failure);
-        for (size_t k = 0; k < r.inputs.size(); ++k) {
-            line += ',';
-            if (k < run.inputs.size())
-                line += formatLoftNumber(run.inputs[k] * fileScale(r.inputs[k].quantity));
-        }
-        for (const MonteCarloOutput& o : monteCarloOutputs()) {
-            line += ',';
-            if (run.ok)
-                line += formatLoftNumber(run.*(o.field));
-        }
-        out << line << "\n";
-    }
-}
-
-void writeSamplesCsvFile(const MonteCarloResult& r, const std::string& path)
-{
-    std::ostringstream text;
-    writeSamplesCsv(r, text);
-    writeFileAtomically(path, text.str());
 }
 
 } // namespace loft

@@ -31,10 +31,13 @@ namespace loft {
 
 struct MonteCarloSettings {
     long runs = 1000;      // >= 1
+    long firstRun = 0;     // >= 0: flies runs firstRun .. firstRun + runs - 1 of the seed's run
+                           // sequence, so shards of one analysis can fly on different machines
+                           // and be merged (SamplesCsv.h) into exactly the one large run
     uint64_t seed = 1;
     int threads = 0;       // 0 = std::thread::hardware_concurrency()
 };
-// Runs and seed from the design's dispersion section, threads 0.
+// Runs and seed from the design's dispersion section, first run 0, threads 0.
 MonteCarloSettings settingsFrom(const DispersionSettings& d);
 
 struct MonteCarloProgress {
@@ -100,9 +103,9 @@ struct MonteCarloResult {
     Warnings warnings;               // from building the nominal flight
 };
 
-// Flies settings.runs dispersed flights of `design`. Throws InputError if settings.runs < 1
-// or the nominal design cannot be flown at all (no motor, bad geometry: makeFlightSetup's
-// errors); everything that goes wrong in one run is a failed RunRecord instead.
+// Flies settings.runs dispersed flights of `design`, run indices settings.firstRun onwards.
+// Throws InputError if settings.runs < 1, settings.firstRun < 0 or the nominal design cannot
+// be flown at all (no motor, bad geometry: makeFlightSetup's errors); everything that goes wrong in one run is a failed RunRecord instead.
 //
 // progress: called from the worker threads (never two calls at once) at most every 50 ms, and a
 // last time from the calling thread when all runs are done or cancelled. A UI must marshal it to
@@ -116,14 +119,20 @@ MonteCarloResult runMonteCarlo(const Design& design, const MonteCarloSettings& s
 
 // Computes stats, covariance, ellipses, histogram, sensitivity and failure counts from
 // r.inputs and r.runs (runMonteCarlo calls it; exposed for tests and for re-analysis).
+// The sensitivity correlates the inputs in file units (angles in degrees; correlations do not
+// depend on the scale), the values the samples CSV holds, so a merge of shards' sample files
+// computes bit for bit the same figures as the one run.
 void summarizeMonteCarlo(MonteCarloResult& r);
 
 // One header row, then one row per completed run:
 //   run,ok,failure,<input key> (<unit>)...,<output key> (<unit>)...
-// Inputs and outputs in file units (angles in degrees, everything else SI; units in the header,
-// none for dimensionless values), numbers as io/LoftNumbers.h writes them (15 significant digits,
-// locale independent), so the same result gives the same bytes. A failed run has its inputs and
-// empty output fields. Fields containing a comma or quote are quoted (RFC 4180).
+// preceded by '#' lines that carry what a merge needs (seed, run range, the inputs' metadata,
+// failure messages, warnings and, given the design, its report section): the layout and the
+// reader are in montecarlo/SamplesCsv.h. Inputs and outputs in file units (angles in degrees,
+// everything else SI; units in the header, none for dimensionless values), every number in the
+// shortest text that reads back as the same double (locale independent), so the same result
+// gives the same bytes. A failed run has its inputs and empty output fields. Fields containing a
+// comma or quote are quoted (RFC 4180).
 void writeSamplesCsv(const MonteCarloResult& r, std::ostream& out);
 // Replaces `path` atomically (util/AtomicFile.h); throws InputError naming the file.
 void writeSamplesCsvFile(const MonteCarloResult& r, const std::string& path);

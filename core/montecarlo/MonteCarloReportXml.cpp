@@ -2,7 +2,9 @@
 
 #include "io/ReportXml.h"
 
+#include <functional>
 #include <ostream>
+#include <sstream>
 
 namespace loft {
 
@@ -10,14 +12,19 @@ namespace {
 
 constexpr long kListedFailures = 1000;
 
-void writeDocument(pugi::xml_document& doc, const Design& design, const MonteCarloResult& r)
+// Keeps every character of the section: no whitespace or end-of-line normalisation.
+constexpr unsigned kSectionParse = pugi::parse_cdata | pugi::parse_escapes | pugi::parse_ws_pcdata;
+
+void writeDocument(pugi::xml_document& doc, const std::function<void(pugi::xml_node)>& writeDesign,
+                   const MonteCarloResult& r)
 {
     pugi::xml_node root = beginReport(doc, "montecarlo");
-    writeReportDesign(root, design);
+    writeDesign(root);
 
     pugi::xml_node mc = root.append_child("montecarlo");
     mc.append_attribute("runs") = static_cast<long long>(r.settings.runs);
     mc.append_attribute("seed") = static_cast<unsigned long long>(r.settings.seed);
+    mc.append_attribute("first_run") = static_cast<long long>(r.settings.firstRun);
     mc.append_attribute("threads") = r.settings.threads;
     mc.append_attribute("completed") = static_cast<long long>(r.runs.size());
     mc.append_attribute("failures") = static_cast<long long>(r.failures);
@@ -110,19 +117,50 @@ void writeDocument(pugi::xml_document& doc, const Design& design, const MonteCar
     }
 }
 
+std::function<void(pugi::xml_node)> designWriter(const Design& design)
+{
+    return [&design](pugi::xml_node root) { writeReportDesign(root, design); };
+}
+
 } // namespace
 
 void writeMonteCarloReportXml(const Design& design, const MonteCarloResult& result, std::ostream& out)
 {
     pugi::xml_document doc;
-    writeDocument(doc, design, result);
+    writeDocument(doc, designWriter(design), result);
     saveReport(doc, out);
 }
 
 void writeMonteCarloReportXmlFile(const Design& design, const MonteCarloResult& result, const std::string& path)
 {
     pugi::xml_document doc;
-    writeDocument(doc, design, result);
+    writeDocument(doc, designWriter(design), result);
+    saveReportFile(doc, path);
+}
+
+std::string reportDesignSection(const Design& design)
+{
+    pugi::xml_document doc;
+    writeReportDesign(doc.append_child("section"), design);
+    std::ostringstream text;
+    doc.save(text, "", pugi::format_raw | pugi::format_no_declaration, pugi::encoding_utf8);
+    return text.str();
+}
+
+void writeMonteCarloReportXmlFile(const std::string& designSection, const MonteCarloResult& result,
+                                  const std::string& path)
+{
+    pugi::xml_document section;
+    const pugi::xml_parse_result parsed = section.load_buffer(designSection.data(), designSection.size(),
+                                                              kSectionParse, pugi::encoding_utf8);
+    const pugi::xml_node parts = section.child("section");
+    if (!parsed || !parts.child("design"))
+        throw InputError({"", 0, "report design"}, "not the design section of a Loft report");
+    pugi::xml_document doc;
+    writeDocument(doc, [&](pugi::xml_node root) {
+        for (pugi::xml_node n : parts.children())
+            root.append_copy(n);
+    }, result);
     saveReportFile(doc, path);
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The XML report of a Monte Carlo analysis (docs/report-format.md, kind="montecarlo"): the
 // design summary, conditions, simulation options and dispersion settings (io/ReportXml.h), then
-//   <montecarlo runs seed threads completed failures cancelled elapsed_s>
+//   <montecarlo runs seed first_run threads completed failures cancelled elapsed_s>
 //     <inputs>       <input key label unit distribution mean sigma [min] [max]/>
 //     <failures count> <reason key count/>
 //     <failed_runs total listed> <run index reason message/>   (the first 1000)
@@ -18,6 +18,8 @@
 // elapsed_s is the only value that differs between two identical runs.
 #include "montecarlo/MonteCarlo.h"
 
+#include <pugixml.hpp>
+
 #include <iosfwd>
 #include <string>
 
@@ -26,5 +28,15 @@ namespace loft {
 void writeMonteCarloReportXml(const Design& design, const MonteCarloResult& result, std::ostream& out);
 // Writes to `path`; throws InputError naming the file when it cannot be written.
 void writeMonteCarloReportXmlFile(const Design& design, const MonteCarloResult& result, const std::string& path);
+
+// The design part of the report (<design>, <conditions>, <simulation>, <dispersion>) as one
+// line of XML text (no indentation; a line break inside a value stays as written), which a
+// samples CSV carries so that a merge of shards writes the report without the design file.
+std::string reportDesignSection(const Design& design);
+// The report with the design part given as reportDesignSection's text: the same bytes as
+// writeMonteCarloReportXmlFile(design, result, path). Throws InputError (field "report design")
+// if `designSection` is not such a text, or naming the file when it cannot be written.
+void writeMonteCarloReportXmlFile(const std::string& designSection, const MonteCarloResult& result,
+                                  const std::string& path);
 
 } // namespace loft

@@ -6,6 +6,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -192,12 +193,66 @@ private slots:
         }
         QFile csv(samples);
         QVERIFY(csv.open(QIODevice::ReadOnly));
-        QCOMPARE(csv.readAll().count('\n'), 61);  // header + one row per run
+        int rows = 0;  // '#' lines carry what a merge needs; then the header and one row per run
+        for (const QByteArray& line : csv.readAll().split('\n'))
+            rows += !line.isEmpty() && !line.startsWith('#');
+        QCOMPARE(rows, 61);
         QVERIFY(QFile::exists(report));
         // Same seed, other thread count: the same numbers.
         const QJsonObject one = parseObject(cli({"montecarlo", example("l2-dual-deploy.loft"), "--runs", "60",
                                                  "--seed", "7", "--threads", "1", "--json"}).out);
         QCOMPARE(one.value("apogee_mean_m").toDouble(), o.value("apogee_mean_m").toDouble());
+    }
+
+    // Four shards (--first-run) merged give what one run over all their runs prints, to the last
+    // digit, apart from the timing and the thread count; the merged XML report likewise.
+    void montecarloShardsMergeIntoTheOneRun()
+    {
+        QTemporaryDir dir;
+        const QString design = example("l2-dual-deploy.loft");
+        const QString singleXml = dir.filePath("single.xml");
+        const Run single = cli({"montecarlo", design, "--runs", "48", "--seed", "11", "--threads", "2", "--json",
+                                "--report-xml", singleXml});
+        QCOMPARE(single.exitCode, 0);
+        QStringList parts;
+        for (int k = 0; k < 4; ++k) {
+            parts << dir.filePath(QString("part%1.csv").arg(k));
+            // Shards flown out of order and with different thread counts.
+            const int shard = (k * 3) % 4;
+            const Run r = cli({"montecarlo", design, "--runs", "12", "--first-run", QString::number(12 * shard),
+                               "--seed", "11", "--threads", QString::number(1 + k % 2), "--samples-csv",
+                               parts.last()});
+            QCOMPARE(r.exitCode, 0);
+        }
+        const QString mergedXml = dir.filePath("merged.xml");
+        const Run merged = cli(QStringList{"montecarlo-merge"} + parts + QStringList{"--json", "--report-xml", mergedXml});
+        QCOMPARE(merged.exitCode, 0);
+        QVERIFY2(!merged.err.contains("no shard"), merged.err.constData());
+        const auto withoutTiming = [](QByteArray text) {
+            for (const char* pattern : {"\"elapsed_s\": *[-0-9.e+]+", "\"threads\": *[0-9]+",
+                                        " elapsed_s=\"[^\"]*\"", " threads=\"[^\"]*\""})
+                text = QString::fromUtf8(text).remove(QRegularExpression(pattern)).toUtf8();
+            return text;
+        };
+        QVERIFY(single.out.contains("\"sensitivity\""));
+        QCOMPARE(withoutTiming(merged.out), withoutTiming(single.out));
+        QFile a(singleXml), b(mergedXml);
+        QVERIFY(a.open(QIODevice::ReadOnly));
+        QVERIFY(b.open(QIODevice::ReadOnly));
+        const QByteArray xml = a.readAll();
+        QVERIFY(xml.contains("<components>"));
+        QCOMPARE(withoutTiming(b.readAll()), withoutTiming(xml));
+
+        // Overlapping shards and shards of another seed are refused, naming the file.
+        const Run overlap = cli({"montecarlo-merge", parts[0], parts[0]});
+        QCOMPARE(overlap.exitCode, 2);
+        QVERIFY2(overlap.err.contains("part0.csv") && overlap.err.contains("overlap"), overlap.err.constData());
+        const QString other = dir.filePath("other.csv");
+        QCOMPARE(cli({"montecarlo", design, "--runs", "2", "--first-run", "48", "--seed", "12", "--samples-csv",
+                      other}).exitCode, 0);
+        const Run seed = cli({"montecarlo-merge", parts[0], other});
+        QCOMPARE(seed.exitCode, 2);
+        QVERIFY2(seed.err.contains("other.csv:3") && seed.err.contains("seed"), seed.err.constData());
     }
 
     void simulateReportXml()
@@ -215,7 +270,7 @@ private slots:
     void helpEverywhere()
     {
         QCOMPARE(cli({"--help"}).exitCode, 0);
-        for (const char* cmd : {"simulate", "stability", "motor", "montecarlo", "drag", "ork-compare"}) {
+        for (const char* cmd : {"simulate", "stability", "motor", "montecarlo", "montecarlo-merge", "drag", "ork-compare"}) {
             const Run r = cli({cmd, "--help"});
             QCOMPARE(r.exitCode, 0);
             QVERIFY2(r.out.contains("Usage"), cmd);

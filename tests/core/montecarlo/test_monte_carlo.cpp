@@ -32,6 +32,15 @@ std::string csvOf(const MonteCarloResult& r)
     return s.str();
 }
 
+// The header and the rows: the samples CSV without its leading '#' lines (SamplesCsv.h).
+std::string tableOf(const std::string& csv)
+{
+    size_t at = 0;
+    while (csv.compare(at, 2, "# ") == 0)
+        at = csv.find('\n', at) + 1;
+    return csv.substr(at);
+}
+
 MonteCarloSettings settings(long runs, uint64_t seed, int threads)
 {
     MonteCarloSettings s;
@@ -168,7 +177,7 @@ private slots:
         QCOMPARE(r.stats.at("apogee_m").mean, 0.0);  // no NaN
         QVERIFY(!r.cancelled);
         // The CSV keeps the failed rows, with their inputs and empty outputs.
-        const std::string csv = csvOf(r);
+        const std::string csv = tableOf(csvOf(r));
         QCOMPARE(std::count(csv.begin(), csv.end(), '\n'), 9L);
         QVERIFY(csv.find("\n0,0,never_left_rail,") != std::string::npos);
         QVERIFY(csv.find(",,,,,,,,,\n") != std::string::npos);
@@ -276,7 +285,7 @@ private slots:
     {
         const Design d = example();
         const MonteCarloResult r = runMonteCarlo(d, settings(5, 2, 1));
-        const std::string csv = csvOf(r);
+        const std::string csv = tableOf(csvOf(r));
         std::istringstream in(csv);
         std::string header, first;
         std::getline(in, header);
