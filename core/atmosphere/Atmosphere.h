@@ -72,5 +72,9 @@ constexpr double kStandardGravity_mps2 = isa::kStandardGravity;
 // for geopotential altitude. 9.7803 at the equator, 9.8322 at the poles, 9.8062 at 45 deg.
 // Never throws; any latitude is accepted (sin^2 is periodic); NaN in gives NaN.
 double gravity(double altitudeMsl_m, double latitude_deg = 45.0);
+// The two factors of gravity(), for a flight that keeps its latitude: gravity(h, lat) ==
+// gravityAtAltitude(normalGravity(lat), h) exactly, without a sine per call.
+double normalGravity(double latitude_deg);
+double gravityAtAltitude(double normalGravity_mps2, double altitudeMsl_m);
 
 } // namespace loft

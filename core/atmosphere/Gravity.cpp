@@ -12,16 +12,25 @@ constexpr double kEccentricity2 = 0.00669437999013; // first eccentricity square
 constexpr double kPi = 3.14159265358979323846;
 } // namespace
 
-double gravity(double altitudeMsl_m, double latitude_deg)
+double normalGravity(double latitude_deg)
 {
     const double s = std::sin(latitude_deg * kPi / 180.0);
     const double s2 = s * s;
     // Somigliana: gamma = gamma_e (1 + k sin^2 phi) / sqrt(1 - e^2 sin^2 phi).
-    const double surface = kGammaEquator * (1.0 + kSomiglianaK * s2) / std::sqrt(1.0 - kEccentricity2 * s2);
+    return kGammaEquator * (1.0 + kSomiglianaK * s2) / std::sqrt(1.0 - kEccentricity2 * s2);
+}
+
+double gravityAtAltitude(double surface, double altitudeMsl_m)
+{
     // Inverse-square decrease with height; the same radius as the geopotential conversion keeps
     // gravity and the atmosphere's hydrostatics consistent (USSA 1976 eq. 17).
     const double ratio = isa::kEarthRadius / (isa::kEarthRadius + altitudeMsl_m);
     return surface * ratio * ratio;
+}
+
+double gravity(double altitudeMsl_m, double latitude_deg)
+{
+    return gravityAtAltitude(normalGravity(latitude_deg), altitudeMsl_m);
 }
 
 } // namespace loft

@@ -28,6 +28,25 @@ FlightDynamics::FlightDynamics(const FlightSetup& setup) : s_(setup)
 {
     const double i = setup.railInclination_rad, az = setup.railAzimuth_rad;
     rail_ = Vec3(std::sin(i) * std::sin(az), std::sin(i) * std::cos(az), std::cos(i));
+    // Motor::massState holds the mass state from the end of the burn on; any time past it gives
+    // that state (one extra second clears the rounding of the burn-time scale).
+    const double spentTime = setup.hasMotor ? (setup.motor.burnTime_s() + 1) * setup.perturbation.burnTimeScale : 0;
+    spentMass_ = setup.massAt(spentTime);
+    normalGravity_ = normalGravity(setup.latitude_deg);
+}
+
+MassProperties FlightDynamics::massAt(double t) const
+{
+    // The same test as the clamp in Motor::massState (time scaled as in FlightSetup::massAt).
+    if (!s_.hasMotor || t / s_.perturbation.burnTimeScale >= s_.motor.burnTime_s())
+        return spentMass_;
+    return s_.massAt(t);
+}
+
+double FlightDynamics::gravityAt(double altitudeMsl_m) const
+{
+    // As FlightSetup::gravityAt, with the latitude's sine taken once.
+    return s_.uniformGravity_mps2 > 0 ? s_.uniformGravity_mps2 : gravityAtAltitude(normalGravity_, altitudeMsl_m);
 }
 
 FlightState FlightDynamics::initialState() const
@@ -68,9 +87,9 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
 {
     FlightState dy = FlightState::Zero();
     const Vec3 p = y.segment<3>(0), v = y.segment<3>(3);
-    const MassProperties m = s_.massAt(t);
+    const MassProperties m = massAt(t);
     const AirState air = s_.atmosphere.at(s_.siteElevation_m + p.z());
-    const double g = s_.gravityAt(s_.siteElevation_m + p.z());
+    const double g = gravityAt(s_.siteElevation_m + p.z());
     const double thrust = s_.thrust(t);
     const Vec3 w = windVector(s_.wind, p.z(), t);
     const Vec3 vRel = v - w;
@@ -118,10 +137,10 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
     const Vec3 p = y.segment<3>(0), v = y.segment<3>(3), L = y.segment<3>(10);
     const Eigen::Quaterniond q = orientation(y);
     const Eigen::Matrix3d R = q.toRotationMatrix();  // Eigen's is the correct 1 - 2(y^2 + z^2) form (errata 1)
-    const MassProperties m = s_.massAt(t);
+    const MassProperties m = massAt(t);
     const double altMsl = s_.siteElevation_m + p.z();
     const AirState air = s_.atmosphere.at(altMsl);
-    const double g = s_.gravityAt(altMsl);
+    const double g = gravityAt(altMsl);
     const double thrust = s_.thrust(t);
     const Vec3 w = windVector(s_.wind, p.z(), t);
     const Vec3 vRel = v - w;
@@ -215,10 +234,10 @@ FlightState FlightDynamics::descentDerivative(double t, const FlightState& y, Fl
 {
     FlightState dy = FlightState::Zero();
     const Vec3 p = y.segment<3>(0), v = y.segment<3>(3);
-    const MassProperties m = s_.massAt(t);
+    const MassProperties m = massAt(t);
     const double altMsl = s_.siteElevation_m + p.z();
     const AirState air = s_.atmosphere.at(altMsl);
-    const double g = s_.gravityAt(altMsl);
+    const double g = gravityAt(altMsl);
     const Vec3 w = windVector(s_.wind, p.z(), t);
     const Vec3 vRel = v - w;
     const double V = vRel.norm();

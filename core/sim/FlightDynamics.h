@@ -54,10 +54,16 @@ private:
     // Axial drag coefficient at Mach `mach` from the chosen drag model, given the build-up's
     // value `buildUp` at this condition and its zero-alpha part `buildUpCd0`.
     double axialCoefficient(double mach, bool burning, double buildUp, double buildUpCd0) const;
+    // setup.massAt(t) and setup.gravityAt(altitude), the same values, with what does not change
+    // during the flight computed once.
+    MassProperties massAt(double t) const;
+    double gravityAt(double altitudeMsl_m) const;
 
     const FlightSetup& s_;
     Eigen::Vector3d rail_;
     double descentCdA_ = 0;
+    MassProperties spentMass_;  // the mass once the motor is spent
+    double normalGravity_ = 0;  // at the site's latitude
 };
 
 } // namespace loft

@@ -154,7 +154,19 @@ FlightResult Flight::run()
         // the step limit (there to keep two sign changes out of one step) can be looser.
         tol.maxStep = phase == FlightPhase::Descent ? 20 * s_.maxStep_s : s_.maxStep_s;
         bool stop = false;
-        const auto rhs = [&](double tt, const FlightState& s) { return dyn_.derivative(phase, tt, s); };
+        // The integrator's last evaluation of a step is at the step's end (Dormand-Prince is
+        // "first same as last"), where the observer needs the diagnostics: they are kept, and
+        // the observer takes them when its (t, y) is exactly that point instead of evaluating
+        // the right-hand side once more.
+        double lastT = std::numeric_limits<double>::quiet_NaN();
+        FlightState lastY;
+        FlightDiagnostics lastDiag;
+        const auto rhs = [&](double tt, const FlightState& s) {
+            lastT = tt;
+            lastY = s;
+            lastDiag = FlightDiagnostics();
+            return dyn_.derivative(phase, tt, s, &lastDiag);
+        };
         const auto observer = [&](double tt, const FlightState& s, const Integrator& integ) {
             sampleUpTo(tt, integ, phase);
             const double speed = s.segment<3>(3).norm();
@@ -171,7 +183,10 @@ FlightResult Flight::run()
                     maxAccel = std::max(maxAccel, dk.acceleration.norm());
                 }
                 FlightDiagnostics d;
-                dyn_.derivative(phase, tt, s, &d);
+                if (tt == lastT && s == lastY)
+                    d = lastDiag;
+                else
+                    dyn_.derivative(phase, tt, s, &d);
                 maxAccel = std::max(maxAccel, d.acceleration.norm());
                 maxMach = std::max(maxMach, d.mach);
                 if (std::abs(d.rollRate_radps) > std::abs(maxRoll))
