@@ -8,6 +8,7 @@
 #include "montecarlo/SamplesCsv.h"
 
 #include <chrono>
+#include <utility>
 #include <ostream>
 
 namespace loft::cli {
@@ -42,8 +43,7 @@ int runMonteCarloMergeCommand(const std::vector<std::string>& argv, std::ostream
     std::vector<SamplesFile> shards;
     for (const std::string& path : args.positional())
         shards.push_back(readSamplesCsvFile(path));
-    MergedSamples m = mergeSamples(shards);
-    std::vector<SamplesFile>().swap(shards);
+    MergedSamples m = mergeSamples(std::move(shards));
     m.result.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const MonteCarloResult& r = m.result;
     for (const auto& w : r.warnings)

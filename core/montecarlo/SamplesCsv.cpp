@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <ostream>
 #include <sstream>
 
@@ -203,39 +204,57 @@ private:
 
 } // namespace
 
-void writeSamplesCsv(const MonteCarloResult& r, std::ostream& out, const Design* design)
+namespace {
+
+// The '#' lines and the header row.
+std::string samplesHead(const MonteCarloResult& r, const Design* design)
 {
-    out << metaLine(kMagic, {std::to_string(kSamplesVersion)});
-    out << metaLine("design", {design ? design->sourcePath : std::string()});
-    out << metaLine("seed", {std::to_string(r.settings.seed)});
-    out << metaLine("first_run", {std::to_string(r.settings.firstRun)});
-    out << metaLine("runs", {std::to_string(r.settings.runs)});
-    out << metaLine("cancelled", {r.cancelled ? "1" : "0"});
+    std::string head = metaLine(kMagic, {std::to_string(kSamplesVersion)});
+    head += metaLine("design", {design ? design->sourcePath : std::string()});
+    head += metaLine("seed", {std::to_string(r.settings.seed)});
+    head += metaLine("first_run", {std::to_string(r.settings.firstRun)});
+    head += metaLine("runs", {std::to_string(r.settings.runs)});
+    head += metaLine("cancelled", {r.cancelled ? "1" : "0"});
     for (const InputInfo& in : r.inputs)
-        out << metaLine("input", inputFields(in));
+        head += metaLine("input", inputFields(in));
     for (const Warning& w : r.warnings)
-        out << metaLine("warning", {w.text()});
+        head += metaLine("warning", {w.text()});
     for (const RunRecord& run : r.runs)
         if (!run.ok)
-            out << metaLine("failure_message", {std::to_string(run.index), run.failureMessage});
+            head += metaLine("failure_message", {std::to_string(run.index), run.failureMessage});
     if (design)
-        out << metaLine("report_design", {reportDesignSection(*design)});
+        head += metaLine("report_design", {reportDesignSection(*design)});
+    return head + headerRow(r.inputs) + "\n";
+}
 
-    out << headerRow(r.inputs) << "\n";
+void appendRow(const MonteCarloResult& r, const RunRecord& run, std::string& line)
+{
+    line += std::to_string(run.index);
+    line += run.ok ? ",1," : ",0,";
+    line += csvField(run.failure);
+    for (size_t k = 0; k < r.inputs.size(); ++k) {
+        line += ',';
+        if (k < run.inputs.size())
+            line += exactNumber(run.inputs[k] * fileScale(r.inputs[k].quantity));
+    }
+    for (const MonteCarloOutput& o : monteCarloOutputs()) {
+        line += ',';
+        if (run.ok)
+            line += exactNumber(run.*(o.field));
+    }
+    line += '\n';
+}
+
+} // namespace
+
+void writeSamplesCsv(const MonteCarloResult& r, std::ostream& out, const Design* design)
+{
+    out << samplesHead(r, design);
     std::string line;
     for (const RunRecord& run : r.runs) {
-        line = std::to_string(run.index) + (run.ok ? ",1," : ",0,") + csvField(run.failure);
-        for (size_t k = 0; k < r.inputs.size(); ++k) {
-            line += ',';
-            if (k < run.inputs.size())
-                line += exactNumber(run.inputs[k] * fileScale(r.inputs[k].quantity));
-        }
-        for (const MonteCarloOutput& o : monteCarloOutputs()) {
-            line += ',';
-            if (run.ok)
-                line += exactNumber(run.*(o.field));
-        }
-        out << line << "\n";
+        line.clear();
+        appendRow(r, run, line);
+        out << line;
     }
 }
 
@@ -246,9 +265,21 @@ void writeSamplesCsv(const MonteCarloResult& r, std::ostream& out)
 
 void writeSamplesCsvFile(const MonteCarloResult& r, const std::string& path, const Design* design)
 {
-    std::ostringstream text;
-    writeSamplesCsv(r, text, design);
-    writeFileAtomically(path, text.str());
+    // In pieces of 1000 rows: 100,000 runs make a 50 MB file, which is never held whole.
+    bool headDone = false;
+    size_t next = 0;
+    writeFileAtomically(path, [&](std::string& piece) {
+        if (!headDone) {
+            piece = samplesHead(r, design);
+            headDone = true;
+            return true;
+        }
+        if (next >= r.runs.size())
+            return false;
+        for (const size_t end = std::min(r.runs.size(), next + 1000); next < end; ++next)
+            appendRow(r, r.runs[next], piece);
+        return true;
+    });
 }
 
 void writeSamplesCsvFile(const MonteCarloResult& r, const std::string& path)
@@ -256,13 +287,12 @@ void writeSamplesCsvFile(const MonteCarloResult& r, const std::string& path)
     writeSamplesCsvFile(r, path, nullptr);
 }
 
-SamplesFile readSamplesCsv(const std::string& text, const std::string& fileName)
+SamplesFile readSamplesCsv(std::istream& in, const std::string& fileName)
 {
     const Reader rd(fileName);
     SamplesFile f;
     f.path = fileName;
     MonteCarloResult& r = f.result;
-    std::istringstream in(text);
     std::string line;
     std::vector<std::string> fields;
     int lineNo = 0;
@@ -410,17 +440,21 @@ SamplesFile readSamplesCsv(const std::string& text, const std::string& fileName)
     return f;
 }
 
+SamplesFile readSamplesCsv(const std::string& text, const std::string& fileName)
+{
+    std::istringstream in(text);
+    return readSamplesCsv(in, fileName);
+}
+
 SamplesFile readSamplesCsvFile(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw InputError({path, 0, ""}, "cannot open the samples file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return readSamplesCsv(text.str(), path);
+    return readSamplesCsv(in, path);
 }
 
-MergedSamples mergeSamples(const std::vector<SamplesFile>& shards)
+MergedSamples mergeSamples(std::vector<SamplesFile> shards)
 {
     if (shards.empty())
         throw InputError({"", 0, "samples files"}, "no samples file to merge");
@@ -447,8 +481,8 @@ MergedSamples mergeSamples(const std::vector<SamplesFile>& shards)
             differ("inputs", "the list of dispersed inputs");
     }
 
-    std::vector<const SamplesFile*> order;
-    for (const SamplesFile& s : shards)
+    std::vector<SamplesFile*> order;
+    for (SamplesFile& s : shards)
         order.push_back(&s);
     std::stable_sort(order.begin(), order.end(), [](const SamplesFile* a, const SamplesFile* b) {
         return a->result.settings.firstRun < b->result.settings.firstRun;
@@ -468,22 +502,23 @@ MergedSamples mergeSamples(const std::vector<SamplesFile>& shards)
     size_t total = 0;
     for (const SamplesFile* s : order)
         total += s->result.runs.size();
+    // Checked before any run is moved out of the shards.
+    for (size_t i = 1; i < order.size(); ++i) {
+        const SamplesFile &s = *order[i], &prev = *order[i - 1];
+        const long from = s.result.settings.firstRun, prevLast = lastRun(&prev);
+        if (from <= prevLast)
+            throw InputError({s.path, lineOf(s, "first_run"), "first_run"},
+                             range(from, lastRun(&s)) + " overlap " + range(prev.result.settings.firstRun, prevLast)
+                                 + " of " + prev.path);
+        if (from > prevLast + 1)
+            m.gaps.push_back(range(prevLast + 1, from - 1));
+    }
     r.runs.reserve(total);
-    for (size_t i = 0; i < order.size(); ++i) {
-        const SamplesFile& s = *order[i];
-        if (i > 0) {
-            const SamplesFile& prev = *order[i - 1];
-            const long from = s.result.settings.firstRun, prevLast = lastRun(&prev);
-            if (from <= prevLast)
-                throw InputError({s.path, lineOf(s, "first_run"), "first_run"},
-                                 range(from, lastRun(&s)) + " overlap " + range(prev.result.settings.firstRun, prevLast)
-                                     + " of " + prev.path);
-            if (from > prevLast + 1)
-                m.gaps.push_back(range(prevLast + 1, from - 1));
-        }
-        r.settings.runs += s.result.settings.runs;
-        r.cancelled = r.cancelled || s.result.cancelled;
-        r.runs.insert(r.runs.end(), s.result.runs.begin(), s.result.runs.end());
+    for (SamplesFile* s : order) {
+        r.settings.runs += s->result.settings.runs;
+        r.cancelled = r.cancelled || s->result.cancelled;
+        std::move(s->result.runs.begin(), s->result.runs.end(), std::back_inserter(r.runs));
+        std::vector<RunRecord>().swap(s->result.runs);
     }
     summarizeMonteCarlo(r);
     return m;

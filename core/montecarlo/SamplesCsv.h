@@ -53,6 +53,7 @@ struct SamplesFile {
 // the inputs, a row with the wrong number of fields, an unparsable or non-finite number, a run
 // index outside the file's first_run .. first_run + runs - 1 or not increasing, more rows than
 // runs, or a failure message for a run that is not a failed row.
+SamplesFile readSamplesCsv(std::istream& in, const std::string& fileName);
 SamplesFile readSamplesCsv(const std::string& text, const std::string& fileName);
 SamplesFile readSamplesCsvFile(const std::string& path);  // also throws if it cannot be read
 
@@ -69,7 +70,7 @@ struct MergedSamples {
 
 // Throws InputError if `shards` is empty, or naming the later file and its line when two shards
 // have a different seed, design (report_design and design lines) or inputs, or when their run
-// ranges overlap.
-MergedSamples mergeSamples(const std::vector<SamplesFile>& shards);
+// ranges overlap. The runs are moved out of `shards` (pass it with std::move to save a copy).
+MergedSamples mergeSamples(std::vector<SamplesFile> shards);
 
 } // namespace loft

@@ -31,9 +31,20 @@ bool writeAll(int fd, const std::string& text)
     }
     return true;
 }
-} // namespace
-
-void writeFileAtomically(const std::string& userPath, const std::string& text)
+// Every piece from `next`, written to fd; false with errno set on failure.
+bool writePieces(int fd, const std::function<bool(std::string&)>& next)
+{
+    std::string piece;
+    while (next(piece)) {
+        if (!writeAll(fd, piece))
+            return false;
+        piece.clear();
+    }
+    return true;
+}
+// The one implementation of both writers: writeContent(fd) writes the text, false with errno set
+// on failure.
+void replaceFile(const std::string& userPath, const std::function<bool(int fd)>& writeContent)
 {
     auto fail = [&](const std::string& what, int err) {
         throw InputError({userPath, 0, "file"}, what + ": " + std::strerror(err));
@@ -45,7 +56,7 @@ void writeFileAtomically(const std::string& userPath, const std::string& text)
         const int fd = ::open(userPath.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
         if (fd < 0)
             fail("cannot open", errno);
-        const bool ok = writeAll(fd, text);
+        const bool ok = writeContent(fd);
         const int err = errno;
         ::close(fd);
         if (!ok)
@@ -86,7 +97,7 @@ void writeFileAtomically(const std::string& userPath, const std::string& text)
     struct stat old {};
     if (::stat(path.c_str(), &old) == 0 && ::fchmod(fd, old.st_mode & 07777) != 0)
         abandon("cannot set the permissions of the temporary file");
-    if (!writeAll(fd, text))
+    if (!writeContent(fd))
         abandon("cannot write");
     if (::fsync(fd) != 0)
         abandon("cannot write");
@@ -104,6 +115,18 @@ void writeFileAtomically(const std::string& userPath, const std::string& text)
         ::fsync(dirFd);
         ::close(dirFd);
     }
+}
+
+} // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& text)
+{
+    replaceFile(path, [&](int fd) { return writeAll(fd, text); });
+}
+
+void writeFileAtomically(const std::string& path, const std::function<bool(std::string& piece)>& next)
+{
+    replaceFile(path, [&](int fd) { return writePieces(fd, next); });
 }
 
 } // namespace loft

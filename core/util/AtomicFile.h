@@ -1,6 +1,7 @@
 #pragma once
 // Replacing a file's contents so that a failure never destroys what was there: every file Loft
 // writes for the user (designs, reports, CSV exports, .ork) goes through here.
+#include <functional>
 #include <string>
 
 namespace loft {
@@ -12,5 +13,9 @@ namespace loft {
 // terminal, /dev/stdout, /dev/null) is written to directly instead. Throws InputError (file =
 // path, field "file") naming what failed and why.
 void writeFileAtomically(const std::string& path, const std::string& text);
+// The same with the text made piece by piece, so that a large file (100,000 Monte Carlo samples)
+// is never held in memory whole: `next` sets its argument to the next piece and returns true, or
+// returns false when there is no more.
+void writeFileAtomically(const std::string& path, const std::function<bool(std::string& piece)>& next);
 
 } // namespace loft

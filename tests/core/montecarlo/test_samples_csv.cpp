@@ -158,13 +158,19 @@ private slots:
         QCOMPARE(withoutTiming(fileText(path)), withoutTiming(one.str()));
     }
 
-    // A merged file written again reads back to the same bytes (nothing lost on the way).
+    // A merged file written again reads back to the same bytes (nothing lost on the way), and
+    // the file writer (in pieces) writes what the stream writer does.
     void samplesRoundTrip()
     {
         const MergedSamples m = mergeSamples(shards_);
         std::ostringstream a;
         writeSamplesCsv(single_, a, &design_);
         QCOMPARE(csvOf(design_, m.result), a.str());
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("samples.csv").toStdString();
+        writeSamplesCsvFile(single_, path, &design_);
+        QCOMPARE(fileText(path), a.str());
+        QCOMPARE(readSamplesCsvFile(path).result.runs.size(), single_.runs.size());
     }
 
     void gapsAreReported()

@@ -10,6 +10,7 @@
 
 #include <fstream>
 #include <thread>
+#include <vector>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -33,6 +34,26 @@ private slots:
         QCOMPARE(::stat(path.c_str(), &st), 0);
         QCOMPARE(static_cast<int>(st.st_mode & 0777), 0604);
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"report.xml"});
+    }
+
+    // The piece-by-piece writer: the file is the pieces in order, an empty piece adds nothing,
+    // and a writer that stops at once leaves an empty file.
+    void writesPieces()
+    {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("samples.csv").toStdString();
+        const std::vector<std::string> pieces{"# head\n", "", "0,1\n", std::string(100000, 'x')};
+        size_t next = 0;
+        writeFileAtomically(path, [&](std::string& piece) {
+            if (next == pieces.size())
+                return false;
+            piece += pieces[next++];
+            return true;
+        });
+        QCOMPARE(readText(path), "# head\n0,1\n" + std::string(100000, 'x'));
+        writeFileAtomically(path, [](std::string&) { return false; });
+        QCOMPARE(readText(path), std::string());
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"samples.csv"});
     }
 
     void followsSymbolicLinks()
