@@ -44,7 +44,12 @@ int runStability(const std::vector<std::string>& argv, std::ostream& out, std::o
         motorPtr = &motorMass;
         motorId = setup.motor.id();
     }
-    const StabilityReport s = computeStability(*design.rocket, motorPtr, mach, aoa * M_PI / 180);
+    StabilityReport s;
+    try {
+        s = computeStability(*design.rocket, motorPtr, mach, aoa * M_PI / 180);
+    } catch (const InputError& e) {
+        throw e.inFile(design.sourcePath);  // the geometry's checks know only values
+    }
     if (args.flag("json")) {
         JsonWriter w(out);
         w.beginObject();

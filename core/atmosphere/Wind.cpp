@@ -14,6 +14,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxSpeed_mps = 200.0;
 constexpr double kMaxDuration_s = 86400.0;
+// Directions within one turn either way (the design's wind_from range); a larger value is a
+// typing or unit mistake, and sin/cos of a huge angle are meaningless (NaN beyond ~1e308).
+constexpr double kMaxDirection_deg = 360.0;
 
 struct Level {
     double altitude_m;
@@ -28,8 +31,8 @@ void checkLevel(const Level& l, const SourceLocation& speedAt, const SourceLocat
         throw InputError(altAt, "altitude must be a finite number");
     if (!(l.speed_mps >= 0.0 && l.speed_mps <= kMaxSpeed_mps))
         throw InputError(speedAt, "wind speed must be within 0..200 m/s");
-    if (!std::isfinite(l.from_deg))
-        throw InputError(dirAt, "wind direction must be a finite number of degrees");
+    if (!(std::abs(l.from_deg) <= kMaxDirection_deg))
+        throw InputError(dirAt, "wind direction must be within -360..360 degrees");
 }
 
 } // namespace
@@ -126,6 +129,8 @@ WindModel WindModel::fromCsv(const std::string& path, Warnings* warnings)
         speed.push_back(l.speed_mps);
         dir.push_back(l.from_deg);
     }
+    if (alt.empty())
+        throw InputError({path, csv.headerLine(), ""}, "the wind table has a header but no rows");
     return table(std::move(alt), std::move(speed), std::move(dir));
 }
 
@@ -140,7 +145,11 @@ WindModel WindModel::fromSoundingCsv(const std::string& path, double siteElevati
     std::vector<double> agl;
     for (double z : data.altitude_m)
         agl.push_back(z - siteElevation_m);
-    return table(std::move(agl), data.windSpeed_mps, data.windFrom_deg);
+    try {
+        return table(std::move(agl), data.windSpeed_mps, data.windFrom_deg);
+    } catch (const InputError& e) {
+        throw e.inFile(path);  // the table's checks know only row numbers
+    }
 }
 
 WindModel WindModel::withTurbulence(double intensity, uint64_t seed, double duration_s) const

@@ -24,8 +24,9 @@
 //
 // WindModel is immutable after construction and cheap to copy (shared data). velocityAt() and
 // meanSpeedAt() do not allocate or throw; NaN altitude or time gives NaN components.
-// Factories throw InputError for: negative, non-finite or > 200 m/s speed, non-finite direction
-// or altitude, mismatched table lengths, empty tables, repeated altitudes, intensity outside 0..1,
+// Factories throw InputError for: negative, non-finite or > 200 m/s speed, a direction outside
+// -360..360 deg (or NaN), non-finite altitude, mismatched table lengths, empty tables (a CSV
+// with a header and no rows names its file), repeated altitudes, intensity outside 0..1,
 // duration outside (0, 86400] s.
 #include "util/InputError.h"
 

@@ -1,5 +1,6 @@
 #include "files/DesignFiles.h"
 
+#include "files/FileKind.h"
 #include "io/LoftFile.h"
 #include "ork/OrkFile.h"
 #include "ork/OrkWriter.h"
@@ -34,19 +35,18 @@ Design openOrk(const std::string& path, Warnings* warnings, const std::string& s
 
 Design openDesign(const std::string& path, Warnings* warnings, const std::string& simulation)
 {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe)
+    if (!std::ifstream(path, std::ios::binary))
         throw InputError({path, 0, ""}, "cannot open the file");
+    // The content decides (FileKind.h): a motor file given as a design says what it is and
+    // what takes it, rather than failing as malformed XML.
+    const FileKind kind = detectFileKind(path);
+    if (isMotorKind(kind))
+        throw InputError({path, 0, "file"},
+                         "this is " + describeFileKind(kind)
+                             + ", not a design: 'loft-cli motor FILE' reads it, 'loft-cli simulate DESIGN --motor FILE' "
+                               "flies a design with it, and the app imports it (Motor > Import thrust curve)");
     const std::string ext = lowerExtension(path);
-    if (ext == "ork")
-        return openOrk(path, warnings, simulation);
-    // Without the extension the first bytes tell: a .loft file is XML with a <loft> root, an
-    // OpenRocket design is a ZIP, a gzip stream or XML with an <openrocket> root.
-    char head[512] = {};
-    probe.read(head, sizeof head);
-    const std::string start(head, static_cast<std::size_t>(probe.gcount()));
-    const bool zipOrGzip = start.rfind("PK\x03\x04", 0) == 0 || start.rfind("\x1f\x8b", 0) == 0;
-    if (ext != "loft" && (zipOrGzip || start.find("<openrocket") != std::string::npos))
+    if (ext == "ork" || (ext != "loft" && kind == FileKind::OrkDesign))
         return openOrk(path, warnings, simulation);
     if (!simulation.empty() && warnings)
         warnings->push_back({{path, 0, "simulation"}, "--sim applies to OpenRocket files only; ignored"});

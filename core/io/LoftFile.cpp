@@ -116,6 +116,9 @@ void readWindLevels(const LoftXmlContext& ctx, const pugi::xml_node& levels, Lau
         // Same speed limit as the wind model (atmosphere/Wind.h).
         if (speed < 0 || speed > 200)
             ctx.fail(l, owner + "/speed", "must be between 0 and 200 m/s");
+        // Same direction range as the wind model and the design's wind_from.
+        if (!(std::abs(from) <= 360))
+            ctx.fail(l, owner + "/from", "must be between -360 and 360 deg");
         for (const auto& w : c.windLevels)
             if (w.altitude_m == alt)
                 ctx.fail(l, owner + "/altitude",

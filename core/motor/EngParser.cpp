@@ -2,6 +2,7 @@
 // write it, shared/motors/README.md).
 #include "motor/Manufacturers.h"
 #include "motor/MotorFile.h"
+#include "motor/MotorPlausibility.h"
 #include "motor/RawCurve.h"
 #include "motor/TextScan.h"
 
@@ -156,9 +157,11 @@ std::vector<Motor> parseEngImpl(const std::string& text, const std::string& file
             return;
         }
         try {
+            checkPlausibleCurve(cur.curve, file);
             cur.curve.repair(file, cur.motor.warnings);
             cur.curve.moveInto(cur.motor);
             cur.motor.finalize();
+            checkPlausibleMotor(cur.motor, cur.curve.firstLine);
             if (cur.motor.commonName.empty())
                 cur.motor.commonName = commonNameFromDesignation(cur.motor.designation, cur.motor.impulseClass());
             motors.push_back(std::move(cur.motor));

@@ -111,7 +111,9 @@ double Motor::massFlow_kgps(double t) const
         return span > 0 ? std::max(0.0, (mass_kg[k] - mass_kg[k + 1]) / span) : 0.0;
     }
     const double itot = totalImpulseValue();
-    return itot > 0 ? propellantMass_kg * thrust(t) / itot : 0.0;
+    // thrust / itot first: the quotient is of the order of 1 / burn time, where the product
+    // propellantMass * thrust can overflow before the division.
+    return itot > 0 ? propellantMass_kg * (thrust(t) / itot) : 0.0;
 }
 
 double Motor::totalImpulse_ns() const { return totalImpulseValue(); }

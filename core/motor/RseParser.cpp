@@ -1,6 +1,7 @@
 // RockSim .rse reader (format: see MotorFile.h and shared/motors/README.md).
 #include "motor/Manufacturers.h"
 #include "motor/MotorFile.h"
+#include "motor/MotorPlausibility.h"
 #include "motor/RawCurve.h"
 #include "motor/TextScan.h"
 
@@ -138,6 +139,8 @@ Motor readEngine(const pugi::xml_node& engine, const std::string& file, const Li
     if (curve.points.empty())
         throw InputError({file, line, "data"}, "the engine has no <eng-data> points");
 
+    // RockSim's m and cg columns are grams and millimetres.
+    checkPlausibleCurve(curve, file, 1e-3, 1e-3);
     curve.repair(file, m.warnings);
     curve.moveInto(m);
 
@@ -158,6 +161,7 @@ Motor readEngine(const pugi::xml_node& engine, const std::string& file, const Li
     for (double& v : m.cg_m)
         v *= 1e-3;
     m.finalize();
+    checkPlausibleMotor(m, line);
     m.commonName = commonNameFromDesignation(m.designation, m.impulseClass());
     return m;
 }

@@ -1,6 +1,7 @@
 // Thrust-curve CSV reader, for the time/thrust tables teams record on their static test stands
 // (format: see MotorFile.h).
 #include "motor/MotorFile.h"
+#include "motor/MotorPlausibility.h"
 #include "motor/RawCurve.h"
 #include "motor/TextScan.h"
 
@@ -119,9 +120,11 @@ Motor parseThrustCsv(const std::string& text, const std::string& fileName)
     }
     if (curve.points.empty())
         throw InputError({fileName, 0, "thrust"}, "no time,thrust rows found");
+    checkPlausibleCurve(curve, fileName);
     curve.repair(fileName, m.warnings);
     curve.moveInto(m);
     m.finalize();
+    checkPlausibleMotor(m, curve.firstLine);
     m.commonName = commonNameFromDesignation(m.designation, m.impulseClass());
     return m;
 }

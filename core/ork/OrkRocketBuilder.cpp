@@ -388,6 +388,7 @@ std::unique_ptr<Component> OrkRocketBuilder::tubeFinStandIn(const pugi::xml_node
 std::unique_ptr<Component> OrkRocketBuilder::make(const pugi::xml_node& e, int stageNumber, bool standIn)
 {
     const std::string t = e.name();
+    const std::size_t unusableBefore = unusable_.size();
     std::unique_ptr<Component> c;
     if (t == "nosecone")
         c = noseCone(e);
@@ -438,7 +439,19 @@ std::unique_ptr<Component> OrkRocketBuilder::make(const pugi::xml_node& e, int s
         return nullptr;
     }
     if (!c) {
-        warn(e, "left out: a size it needs is missing or zero");
+        // Name the values it could not use (recorded by set/setFrom while it was read).
+        std::string why;
+        int line = ctx_.lineOf(e);
+        for (std::size_t i = unusableBefore; i < unusable_.size(); ++i) {
+            if (why.empty())
+                line = unusable_[i].where.line;
+            why += (why.empty() ? "" : "; ") + unusable_[i].message;
+        }
+        if (why.empty())
+            why = "a size it needs is missing or zero";
+        warn(e, "left out: " + why);
+        if (t == "nosecone" || t == "bodytube" || t == "transition")
+            droppedBodies_.push_back({{ctx_.fileName(), line, label(e)}, "left out: " + why});
         return nullptr;
     }
     addChildren(*c, e, stageNumber, standIn);
@@ -623,8 +636,14 @@ OrkRocket OrkRocketBuilder::build(const pugi::xml_node& rocketEl)
     }
     if (!anyStage)
         ctx_.fail(rocketEl, "rocket", "the rocket has no stage");
-    if (rocket.children().empty())
+    if (rocket.children().empty()) {
+        // Say which body part was dropped and why, rather than only that none is left.
+        if (!droppedBodies_.empty())
+            throw InputError(droppedBodies_.front().where,
+                             droppedBodies_.front().message + ", so no stage of the flown configuration has a "
+                                                              "nose cone, body tube or transition");
         ctx_.fail(rocketEl, "rocket", "no stage of the flown configuration has a nose cone, body tube or transition");
+    }
 
     finishTree(rocket);
     replacePluggedEjection(rocket);

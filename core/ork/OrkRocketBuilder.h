@@ -70,6 +70,8 @@ private:
     std::map<const Component*, FinExtras> finExtras_;
     std::map<const Component*, double> engineBlocks_;   // ring -> wall thickness
     std::set<const Component*> ringInnerAuto_, couplerOuterAuto_;
+    Warnings unusable_;       // values a part could not use (set/setFrom), for "left out" messages
+    Warnings droppedBodies_;  // nose cones, body tubes, transitions left out, and why
 
     // ---- helpers ----
     std::string label(const pugi::xml_node& e) const
@@ -96,6 +98,7 @@ private:
         const PropertySpec& s = p.specs()[static_cast<std::size_t>(i)];
         if (!std::isfinite(v) || (s.minExclusive && v <= s.min)) {
             warn(where, s.label + " " + why + "; the part cannot use it");
+            unusable_.push_back({{ctx_.fileName(), ctx_.lineOf(where), label(where)}, s.label + " " + why});
             return false;
         }
         double clamped = std::clamp(v, s.min, s.max);
@@ -108,7 +111,13 @@ private:
     bool setFrom(Component& c, const char* key, const pugi::xml_node& e, const char* element, double scale = 1)
     {
         const auto v = ctx_.number(e, element);
-        return v ? set(c, key, *v * scale, e.child(element)) : false;
+        if (v)
+            return set(c, key, *v * scale, e.child(element));
+        const pugi::xml_node x = e.child(element);
+        unusable_.push_back({{ctx_.fileName(), ctx_.lineOf(x ? x : e), label(e)},
+                             x ? std::string("<") + element + "> '" + x.text().get() + "' is not a number"
+                               : std::string("no <") + element + ">"});
+        return false;
     }
 
     void readCommon(Component& c, const pugi::xml_node& e, bool positioned = true);

@@ -97,7 +97,9 @@ void applyLaunchConditions(FlightSetup& s, const Design& design, const LaunchCon
     s.railTravel_m = std::max(1e-3, s.railLength_m - (s.geometry.length_m - s.geometry.aftGuideX_m));
 }
 
-FlightSetup makeFlightSetup(const Design& design, const Motor* motor, Warnings* warnings)
+namespace {
+
+FlightSetup buildSetup(const Design& design, const Motor* motor, Warnings* warnings)
 {
     FlightSetup s;
     const Rocket& rocket = *design.rocket;
@@ -155,6 +157,19 @@ FlightSetup makeFlightSetup(const Design& design, const Motor* motor, Warnings* 
             s.dragPowerOn = DragTable::fromCsv(design.resolvePath(o.dragTablePowerOn), warnings);
     }
     return s;
+}
+
+} // namespace
+
+FlightSetup makeFlightSetup(const Design& design, const Motor* motor, Warnings* warnings)
+{
+    // Checks deep in core see only values (the geometry has no body, a wind level is out of
+    // range); they came from the design file, so the error names it.
+    try {
+        return buildSetup(design, motor, warnings);
+    } catch (const InputError& e) {
+        throw e.inFile(design.sourcePath);
+    }
 }
 
 } // namespace loft

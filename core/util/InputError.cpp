@@ -23,4 +23,13 @@ InputError::InputError(SourceLocation where, const std::string& message)
 {
 }
 
+InputError InputError::inFile(const std::string& file) const
+{
+    if (!where_.file.empty() || file.empty())
+        return *this;
+    SourceLocation where = where_;
+    where.file = file;
+    return InputError(where, message_);
+}
+
 } // namespace loft

@@ -19,6 +19,9 @@ public:
     InputError(SourceLocation where, const std::string& message);
     const SourceLocation& where() const { return where_; }
     const std::string& message() const { return message_; }
+    // This error, naming `file` if it names no file yet: for checks deep in core that see only
+    // values (the geometry of a rocket), rethrown by the caller that knows the file.
+    InputError inFile(const std::string& file) const;
 
 private:
     SourceLocation where_;

@@ -96,7 +96,7 @@ private slots:
         QTest::newRow("from south blows north") << 180.0 << 0.0 << v;
         QTest::newRow("from west blows east") << 270.0 << v << 0.0;
         QTest::newRow("from north-east") << 45.0 << -d << -d;
-        QTest::newRow("from 630 = 270") << 630.0 << v << 0.0;
+        QTest::newRow("from 360 = north") << 360.0 << 0.0 << -v;
         QTest::newRow("from -90 = 270") << -90.0 << v << 0.0;
     }
     void directionConvention()
@@ -157,6 +157,10 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(InputError, WindModel::constant(-1.0, 0.0));
         QVERIFY_THROWS_EXCEPTION(InputError, WindModel::constant(std::nan(""), 0.0));
         QVERIFY_THROWS_EXCEPTION(InputError, WindModel::constant(5.0, std::numeric_limits<double>::infinity()));
+        QVERIFY_THROWS_EXCEPTION(InputError, WindModel::constant(5.0, 1e308));
+        QVERIFY_THROWS_EXCEPTION(InputError, WindModel::constant(5.0, -360.5));
+        // One full turn either way is still a direction: from -360 deg is from north.
+        LOFT_COMPARE_ABS(WindModel::constant(5.0, -360.0).velocityAt(0.0, 0.0).north_mps, -5.0, 1e-12);
         QVERIFY_THROWS_EXCEPTION(InputError, WindModel::constant(5.0, 0.0).withTurbulence(1.5, 1));
         QVERIFY_THROWS_EXCEPTION(InputError, WindModel::constant(5.0, 0.0).withTurbulence(0.1, 1, 0.0));
     }
@@ -195,6 +199,11 @@ private slots:
         QTest::newRow("two columns") << "0,3\n100,4\n" << 1 << "";
         QTest::newRow("repeated altitude") << "0,3,90\n100,4,90\n100,5,90\n" << 3 << "altitude_m";
         QTest::newRow("no direction column") << "altitude_m,speed_mps\n0,3\n" << 1 << "";
+        // Found by fuzzing (issue 15): a finite but huge direction gave NaN components, and a
+        // header without rows threw without the file's name.
+        QTest::newRow("direction 1e308") << "0,3,1e308\n" << 1 << "direction_deg";
+        QTest::newRow("direction 361") << "altitude_m,speed_mps,direction_deg\n0,3,361\n" << 2 << "direction_deg";
+        QTest::newRow("header and no rows") << "altitude_m,speed_mps,direction_deg\n" << 1 << "";
     }
     void csvErrors()
     {
