@@ -12,6 +12,22 @@ endif()
 option(LOFT_BUILD_GUI "Build the Qt desktop app (ui/ and loft)" ON)
 option(LOFT_BUILD_TESTS "Build the QTest suites" ON)
 option(LOFT_BUILD_BENCH "Build the Google Benchmark flight benchmark" ON)
+option(LOFT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LOFT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies the sanitizers)" OFF)
+
+# Sanitized builds (packaging/sanitize.sh, tests/fuzz/run.sh): every target, so that a report
+# from any library is caught; undefined behaviour aborts instead of printing and going on.
+if(LOFT_SANITIZE OR LOFT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(LOFT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LOFT_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
+  endif()
+  # Coverage instrumentation for the fuzzer in every library; only the targets link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Source-tree locations handed to tests and tools as compile definitions.
 set(LOFT_RESOURCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
@@ -39,6 +55,10 @@ if(LOFT_BUILD_TESTS)
   endif()
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(LOFT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(LOFT_BUILD_BENCH)

@@ -155,6 +155,7 @@ private:
     void finishTree(Component& root);
     void resolveBodyRadii(Component& root);
     void resolveInnerRadii(Component& root);
+    void limitWalls(Component& root);
     void addFinExtras(Component& root);
     void applyMassOverrides(Component& c);
     void forget(const Component& root);

@@ -288,8 +288,45 @@ void OrkRocketBuilder::finishTree(Component& root)
 {
     resolveBodyRadii(root);
     resolveInnerRadii(root);
+    limitWalls(root);
     addFinExtras(root);
     applyMassOverrides(root);
+}
+
+// OpenRocket keeps a wall thicker than its tube's radius (the tube is then solid) and a ring
+// whose inner radius reaches its outer one (no volume); a .loft file refuses both (its readers'
+// cross-checks), so an imported design saved as .loft would not open again. The wall becomes
+// the radius (same solid tube, same mass: the mass models use max(0, outer - thickness)) and
+// the ring's inner radius a hair under its outer one (its mass stays zero to 1e-9), with a
+// warning each. Found by fuzzing the import (tests/fuzz/fuzz_ork).
+void OrkRocketBuilder::limitWalls(Component& root)
+{
+    auto note = [this](const Component& c, const std::string& what) {
+        if (Warnings* w = ctx_.warnings())
+            w->push_back({{ctx_.fileName(), 0, c.name()}, what});
+    };
+    root.visitMutable([&](Component& c) {
+        PropertySet& p = c.mutableProps();
+        int thickness = -1, outer = -1;
+        switch (c.type()) {
+        case ComponentType::BodyTube: thickness = BodyTube::Thickness; outer = BodyTube::OuterRadius; break;
+        case ComponentType::InnerTube: thickness = InnerTube::Thickness; outer = InnerTube::OuterRadius; break;
+        case ComponentType::LaunchLug: thickness = LaunchLug::Thickness; outer = LaunchLug::OuterRadius; break;
+        case ComponentType::CenteringRing: {
+            const double ro = p.get(CenteringRing::OuterRadius), ri = p.get(CenteringRing::InnerRadius);
+            if (ro > 0 && ri >= ro) {
+                p.set(CenteringRing::InnerRadius, ro * (1 - 1e-9));
+                note(c, "inner radius not smaller than the outer radius: the ring has no volume");
+            }
+            return;
+        }
+        default: return;
+        }
+        if (p.get(thickness) > p.get(outer)) {
+            p.set(thickness, p.get(outer));
+            note(c, "wall thicker than the radius: read as a solid tube");
+        }
+    });
 }
 
 // Turns a stage's (or the rocket's) mass and CG override into overrides of its parts, so that

@@ -5,6 +5,8 @@
 #include "ExpectInputError.h"
 #include "files/DesignFiles.h"
 #include "files/FileKind.h"
+#include "model/BodyTube.h"
+#include "model/InnerParts.h"
 #include "sim/FlightSetup.h"
 
 #include <QtTest>
@@ -43,6 +45,7 @@ private slots:
     void motorFileGivenAsDesign_data();
     void motorFileGivenAsDesign();
     void kindsOfTheSharedFiles();
+    void importedWallsSaveAsLoft();
 };
 
 void TestErrorSources::emptyDesignNamesItsFile()
@@ -140,6 +143,29 @@ void TestErrorSources::kindsOfTheSharedFiles()
              FileKind::ThrustCurveCsv);
     QCOMPARE(detectFileKind(loft::test::writeFile(dir, "x.xml", "<?xml version=\"1.0\"?>\n<!-- c -->\n<other/>")),
              FileKind::Unknown);
+}
+
+void TestErrorSources::importedWallsSaveAsLoft()
+{
+    // Found by fuzzing the import (tests/fuzz/corpus/ork/regression-*): OpenRocket keeps a wall
+    // thicker than the tube's radius (a solid tube), which the .loft reader refuses, so the
+    // imported design saved as .loft did not open again. The import reads it as a solid tube:
+    // thickness = outer radius (0.02 m here).
+    QTemporaryDir dir;
+    const std::string path = loft::test::writeFile(
+        dir, "thick.ork",
+        orkWith("<nosecone><name>N</name><length>0.1</length><aftradius>0.02</aftradius></nosecone>\n"
+                "<bodytube><name>B</name><length>0.5</length><radius>0.02</radius><thickness>1</thickness>"
+                "<subcomponents><tubecoupler><name>C</name><length>0.1</length><outerradius>0.015</outerradius>"
+                "<thickness>0.5</thickness></tubecoupler></subcomponents></bodytube>\n"));
+    Warnings warnings;
+    const Design d = openDesign(path, &warnings);
+    const std::string saved = dir.filePath("thick.loft").toStdString();
+    saveDesign(d, saved);
+    const Design again = openDesign(saved);
+    const Component& body = *again.rocket->child(0)->child(1);
+    QCOMPARE(body.prop(BodyTube::Thickness), 0.02);
+    QCOMPARE(body.child(0)->prop(InnerTube::Thickness), 0.015);
 }
 
 QTEST_GUILESS_MAIN(TestErrorSources)
