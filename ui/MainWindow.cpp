@@ -1,4 +1,5 @@
 #include "MainWindow.h"
+#include "Autosave.h"
 
 #include "ChartExport.h"
 #include "ComponentActions.h"
@@ -16,6 +17,7 @@
 #include "RocketProfileView.h"
 #include "StabilityPanel.h"
 #include "commands/SetMotorCommand.h"
+#include "files/FileKind.h"
 #include "io/TimeSeriesCsv.h"
 #include "montecarlo/MonteCarlo.h"
 #include "util/InputError.h"
@@ -62,7 +64,8 @@ const char* kDesignFilter = QT_TRANSLATE_NOOP("MainWindow", "Rocket designs (*.l
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), doc_(new DesignDocument(this)), recent_(new RecentFiles(this))
+    : QMainWindow(parent), doc_(new DesignDocument(this)), recent_(new RecentFiles(this)),
+      autosave_(new Autosave(doc_, this))
 {
     initLoftUiResources();
     setAcceptDrops(true);
@@ -83,6 +86,8 @@ MainWindow::MainWindow(QWidget* parent)
     connect(doc_, &DesignDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(doc_, &DesignDocument::filePathChanged, this, &MainWindow::updateTitle);
     connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
+    connect(autosave_, &Autosave::saveFailed, this,
+            [this](const QString& why) { statusBar()->showMessage(tr("Autosave failed: %1").arg(why), 8000); });
     connect(flight_->runner(), &SimulationRunner::finished, this, [this] {
         const SimulationOutcome& o = flight_->runner()->last();
         statusBar()->showMessage(o.ran ? tr("Simulation finished in %1 ms").arg(o.elapsed_s * 1000, 0, 'f', 0)
@@ -228,6 +233,19 @@ bool MainWindow::maybeSave()
     return b == QMessageBox::Discard;
 }
 
+bool MainWindow::offerRecovery()
+{
+    return autosave_->offerRestore([this](const QString& original) {
+        if (askToRestore_)
+            return askToRestore_(original);
+        const QString what = original.isEmpty() ? tr("an untitled design") : QFileInfo(original).fileName();
+        return QMessageBox::question(this, tr("Restore unsaved changes"),
+                                     tr("Loft did not close normally. Restore the unsaved changes to %1?").arg(what),
+                                     QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes)
+               == QMessageBox::Yes;
+    });
+}
+
 void MainWindow::newDesign()
 {
     if (!maybeSave())
@@ -237,6 +255,15 @@ void MainWindow::newDesign()
 
 bool MainWindow::openFile(const QString& path)
 {
+    // A motor file, recognised by its content whatever its name, goes to the thrust-curve import.
+    const FileKind kind = detectFileKind(path.toStdString());
+    if (isMotorKind(kind)) {
+        statusBar()->showMessage(tr("%1 is %2, not a design: import its thrust curve")
+                                     .arg(QFileInfo(path).fileName(), QString::fromStdString(describeFileKind(kind))),
+                                 8000);
+        importThrustCurve(path);
+        return false;
+    }
     if (!maybeSave())
         return false;
     try {
@@ -306,6 +333,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
     }
     flight_->cancel();
     monteCarlo_->cancel();
+    autosave_->discard();  // a normal close: nothing to recover
     e->accept();
 }
 

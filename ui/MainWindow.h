@@ -17,6 +17,7 @@ class QAction;
 
 namespace loft::ui {
 
+class Autosave;
 class ConditionsPanel;
 class DesignEditorPage;
 class FlightPage;
@@ -54,6 +55,12 @@ public:
     void reportError(const QString& title, const QString& text);
     // True if it is fine to drop the current design (saved, discarded, or unmodified).
     bool maybeSave();
+    // At start: offers to restore the design a crash left unsaved (Autosave.h); true if restored.
+    // The default asks with a message box; tests replace the question.
+    bool offerRecovery();
+    using RestoreHandler = std::function<bool(const QString& originalPath)>;
+    void setRestoreHandler(RestoreHandler h) { askToRestore_ = std::move(h); }
+    Autosave* autosave() const { return autosave_; }
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -76,6 +83,8 @@ private:
     FlightPage* flight_;
     MonteCarloPanel* monteCarlo_;
     RecentFiles* recent_;
+    Autosave* autosave_;
+    RestoreHandler askToRestore_;
     QMenu* recentMenu_ = nullptr;
     QAction* showSigmas_ = nullptr;
     UnsavedChangesHandler askToSave_;

@@ -67,7 +67,8 @@ int main(int argc, char** argv)
         return loft::ui::takeScreenshot(window, r);
     }
     window.show();
-    if (!args.isEmpty())
+    // A design a crash left unsaved comes first (ui/Autosave.h); declined, the file given opens.
+    if (!window.offerRecovery() && !args.isEmpty())
         window.openFile(args.first());
     return app.exec();
 }
