@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every test: installs what is missing, builds, checks that every system file the build read
 # comes from a package deps.sh installs (and that this guard can fail), runs ctest (core, cli, ui
-# offscreen, validation, slow), then builds, installs, runs and removes the Debian package.
+# offscreen, validation, slow), builds, installs, runs and removes the Debian package, and runs the
+# fuzz targets' smoke pass.
 # Exit status: 0 when all of them pass, else 1 (ctest's failures are listed above it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,4 +27,7 @@ rm -f "$without"
 
 (cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j"$(nproc)") || status=1
 packaging/check-deb.sh build || status=1
+# The readers under libFuzzer (clang, ASan + UBSan, build-fuzz/): every corpus input, then a
+# short run of each target (issue 15).
+tests/fuzz/smoke.sh || status=1
 exit "$status"

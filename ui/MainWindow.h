@@ -21,6 +21,7 @@ class QAction;
 
 namespace loft::ui {
 
+class Autosave;
 class ConditionsPanel;
 class DesignEditorPage;
 class FlightPage;
@@ -62,6 +63,12 @@ public:
     void setRecordsRecentFiles(bool on) { recordRecent_ = on; }
     QAction* undoAction() const { return undo_; }
     QAction* redoAction() const { return redo_; }
+    // At start: offers to restore the design a crash left unsaved (Autosave.h); true if restored.
+    // The default asks with a message box; tests replace the question.
+    bool offerRecovery();
+    using RestoreHandler = std::function<bool(const QString& originalPath)>;
+    void setRestoreHandler(RestoreHandler h) { askToRestore_ = std::move(h); }
+    Autosave* autosave() const { return autosave_; }
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -86,6 +93,8 @@ private:
     FlightPage* flight_;
     MonteCarloPanel* monteCarlo_;
     RecentFiles* recent_;
+    Autosave* autosave_;
+    RestoreHandler askToRestore_;
     QMenu* recentMenu_ = nullptr;
     QAction* showSigmas_ = nullptr;
     QAction* undo_ = nullptr;
