@@ -21,6 +21,7 @@
 #include <QListWidget>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScreen>
 #include <QSplitter>
 #include <QVBoxLayout>
 
@@ -31,7 +32,12 @@ namespace loft::ui {
 MotorImportDialog::MotorImportDialog(DesignDocument* doc, QWidget* parent) : QDialog(parent), doc_(doc)
 {
     setWindowTitle(tr("Import thrust curve"));
-    resize(880, 560);
+    // Room for the curve above the masses a CSV lacks (the chart squashes to its axis labels
+    // below about 760 px), but never bigger than the screen.
+    QSize size(900, 760);
+    if (const QScreen* sc = screen())
+        size = size.boundedTo(sc->availableGeometry().size());
+    resize(size);
     auto* top = new QHBoxLayout;
     pathEdit_ = new QLineEdit(this);
     pathEdit_->setReadOnly(true);
