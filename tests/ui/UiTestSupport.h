@@ -2,12 +2,14 @@
 // Helpers shared by the UI tests: the bundled example designs, a rocket built in code, and a
 // comparison of whole designs through their .loft text (so undo/redo round trips compare every
 // saved field: tree, properties, sigmas, motor, conditions, wind levels, options, dispersions).
+#include "QuantityField.h"
 #include "files/DesignFiles.h"
 #include "model/BodyTube.h"
 #include "model/Design.h"
 #include "model/NoseCone.h"
 
 #include <QFile>
+#include <QLineEdit>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -15,6 +17,15 @@
 #include <memory>
 
 namespace loft::uitest {
+
+// Types text into a quantity field as a user does: focus, select what is there, key clicks.
+inline void typeInto(ui::QuantityField* f, const QString& text)
+{
+    QLineEdit* e = f->lineEdit();
+    e->setFocus();
+    e->selectAll();
+    QTest::keyClicks(e, text);
+}
 
 inline QString examplePath(const char* name)
 {

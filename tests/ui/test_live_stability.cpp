@@ -44,13 +44,6 @@ StabilityReport coreStability(const DesignDocument& doc, double mach)
     return computeStability(doc.rocket(), mp, mach, 0.0);
 }
 
-void typeInto(QuantityField* f, const QString& text)
-{
-    QLineEdit* e = f->lineEdit();
-    e->setFocus();
-    e->selectAll();
-    QTest::keyClicks(e, text);
-}
 } // namespace
 
 class TestLiveStability : public QObject {
@@ -81,7 +74,7 @@ private slots:
         // Type a 70 mm span into the generated form.
         auto* span = qobject_cast<QuantityField*>(page.propertyEditor()->editorFor("span"));
         QVERIFY(span);
-        typeInto(span, "70");
+        uitest::typeInto(span, "70");
         QTest::keyClick(span->lineEdit(), Qt::Key_Return);
         QCOMPARE(tube->child(0)->prop(TrapezoidalFinSet::Span), 0.07);
         QCOMPARE(doc.undoStack()->count(), 2);
@@ -129,14 +122,14 @@ private slots:
         auto* length = qobject_cast<QuantityField*>(editor.editorFor("length"));
         QVERIFY(length);
         // Body tube length must be > 0: "-5" is flagged at once and never committed.
-        typeInto(length, "-5");
+        uitest::typeInto(length, "-5");
         QVERIFY(!length->error().isEmpty());
         QTest::keyClick(length->lineEdit(), Qt::Key_Return);
         QCOMPARE(doc.undoStack()->count(), 0);
         QCOMPARE(doc.rocket().child(0)->child(1)->prop(BodyTube::Length), 0.6);
-        typeInto(length, "abc");
+        uitest::typeInto(length, "abc");
         QCOMPARE(length->error(), QString("not a number"));
-        typeInto(length, "650 mm");
+        uitest::typeInto(length, "650 mm");
         QVERIFY(length->error().isEmpty());
         QTest::keyClick(length->lineEdit(), Qt::Key_Return);
         QCOMPARE(doc.rocket().child(0)->child(1)->prop(BodyTube::Length), 0.65);
@@ -152,7 +145,7 @@ private slots:
         auto* length = qobject_cast<QuantityField*>(editor.editorFor("length"));
         // 0.6 m / 0.0254 m/in = 23.622 in (six significant digits shown).
         QCOMPARE(length->lineEdit()->text(), QString("23.622"));
-        typeInto(length, "12");
+        uitest::typeInto(length, "12");
         QTest::keyClick(length->lineEdit(), Qt::Key_Return);
         QCOMPARE(doc.rocket().child(0)->child(1)->prop(BodyTube::Length), 12 * 0.0254);
         UnitSystem::instance().setSystem(UnitSystem::Metric);
@@ -171,9 +164,9 @@ private slots:
         QuantityField* sigma = editor.sigmaFieldFor("length");
         QVERIFY(sigma);
         QVERIFY(!editor.sigmaFieldFor("motor_mount"));  // flags have no sigma
-        typeInto(sigma, "-1");
+        uitest::typeInto(sigma, "-1");
         QVERIFY(!sigma->error().isEmpty());
-        typeInto(sigma, "2");
+        uitest::typeInto(sigma, "2");
         QTest::keyClick(sigma->lineEdit(), Qt::Key_Return);
         QCOMPARE(doc.rocket().child(0)->child(1)->props().sigma(BodyTube::Length), 0.002);  // 2 mm
         QCOMPARE(doc.undoStack()->text(0), QString("Set length sigma of Body tube"));

@@ -29,13 +29,6 @@ using namespace loft::ui;
 namespace {
 const char* kSimpleOrk = LOFT_SHARED_DIR "/openrocket/examples/A simple model rocket.ork";
 
-void typeInto(QuantityField* f, const QString& text)
-{
-    QLineEdit* e = f->lineEdit();
-    e->setFocus();
-    e->selectAll();
-    QTest::keyClicks(e, text);
-}
 } // namespace
 
 class TestWindowEditing : public QObject {
@@ -53,7 +46,7 @@ private slots:
         w.editorPage()->select(pathOf(*tube));
         auto* length = qobject_cast<QuantityField*>(w.editorPage()->propertyEditor()->editorFor("length"));
         QVERIFY(length);
-        typeInto(length, "700");
+        uitest::typeInto(length, "700");
         QTest::keyClick(length->lineEdit(), Qt::Key_Return);
         tube = w.document()->rocket().child(0)->child(1);
         QCOMPARE(tube->prop(BodyTube::Length), 0.7);
@@ -75,7 +68,7 @@ private slots:
         QCOMPARE(w.redoAction()->iconText().remove('&'), QString("Redo"));
 
         // Typing not yet committed is the field's own to undo; the design is untouched.
-        typeInto(length, "8");
+        uitest::typeInto(length, "8");
         QTest::keyClick(length->lineEdit(), Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(w.document()->rocket().child(0)->child(1)->prop(BodyTube::Length), 0.7);
         QCOMPARE(w.document()->undoStack()->index(), 1);
