@@ -67,7 +67,8 @@ sort -u -o "$work/allowed" "$work/allowed"
 awk '{ p = FILENAME; sub(/.*\//, "", p); sub(/\.list$/, "", p); sub(/:.*/, "", p); print $0 "\t" p }' \
   /var/lib/dpkg/info/*.list >"$work/owners"
 xargs -d '\n' -r realpath -m -- <"$work/read" | paste "$work/read" - \
-  | awk -F'\t' '{ f = $1; r = $2; n = split(f " " r " " substr(f, 5) " " substr(r, 5) " /usr" f " /usr" r, names, " ")
+  | awk -F'\t' 'function alias(p) { return substr(p, 1, 5) == "/usr/" ? substr(p, 5) : "/usr" p }
+                { f = $1; r = $2; n = split(f " " r " " alias(f) " " alias(r), names, " ")
                   for (i = 1; i <= n; i++) print f "\t" names[i] }' >"$work/candidates"
 awk -F'\t' 'NR == FNR { owner[$1] = $2; next }
             { if (($2 in owner) && !($1 in found)) found[$1] = owner[$2]; seen[$1] = 1 }
