@@ -39,7 +39,12 @@ target_compile_definitions(loft_motor PRIVATE LOFT_RESOURCES_DIR="${LOFT_RESOURC
 loft_add_domain(atmosphere DEPS loft_util)
 loft_add_domain(model      DEPS loft_util Eigen3::Eigen)
 loft_add_domain(aero       DEPS loft_model)
-loft_add_domain(sim        DEPS loft_aero loft_motor loft_atmosphere Eigen3::Eigen)
+find_package(PkgConfig REQUIRED)
+# Weather model files (ERA5, GFS) are NetCDF, read with Debian's libnetcdf (pkg-config netcdf).
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+loft_add_domain(weather    DEPS loft_atmosphere PkgConfig::NETCDF)
+# A design's weather file is one of the references resolveDesign reads.
+loft_add_domain(sim        DEPS loft_aero loft_motor loft_atmosphere loft_weather Eigen3::Eigen)
 # The .loft format: reading a design does not link the physics.
 loft_add_domain(io         DEPS loft_model pugixml::pugixml)
 loft_add_domain(montecarlo DEPS loft_sim Threads::Threads)
@@ -53,9 +58,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 loft_add_domain(ork        DEPS loft_model loft_motor pugixml::pugixml ZLIB::ZLIB PkgConfig::LIBZIP)
 loft_add_domain(files      DEPS loft_ork loft_io)
-# Weather model files (ERA5, GFS) are NetCDF, read with Debian's libnetcdf (pkg-config netcdf).
-pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
-loft_add_domain(weather    DEPS loft_atmosphere PkgConfig::NETCDF)
 
 get_property(domain_table GLOBAL PROPERTY LOFT_DOMAIN_TABLE)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/domain-table.txt"

@@ -2,6 +2,9 @@
 
 #include "util/Angles.h"
 #include "files/DesignFiles.h"
+#include "util/UtcTime.h"
+
+#include <filesystem>
 
 #include <cmath>
 #include <cstdio>
@@ -13,7 +16,7 @@ namespace loft::cli {
 const std::set<std::string>& flightValueOptions()
 {
     static const std::set<std::string> o{"motor", "rail-length", "rail-angle", "rail-azimuth",
-                                         "wind", "site-elevation", "rtol", "sim"};
+                                         "wind", "site-elevation", "rtol", "sim", "weather", "time"};
     return o;
 }
 
@@ -32,6 +35,12 @@ const std::string& flightOptionsHelp()
            "  --rail-azimuth DEG            direction the rail leans toward (from north, clockwise)\n"
            "  --wind SPEED@FROM_DEG         constant wind: speed in m/s, direction it blows from\n"
            "  --site-elevation M            launch site above sea level\n"
+           "  --weather FILE                fly the day's weather: a weather model's NetCDF file (ERA5,\n"
+           "                                GFS) or a sounding (Wyoming TEXT:LIST, sounding CSV), at the\n"
+           "                                design's latitude and longitude; replaces the design's weather\n"
+           "                                file, atmosphere and wind (loft-cli weather shows the profile)\n"
+           "  --time T                      launch time, UTC, ISO 8601 (2023-10-13T12:00:00Z): picks the\n"
+           "                                weather file's profile (default: the design's launch time)\n"
            "  --rtol X                      integrator relative tolerance (default: the design's own,\n"
            "                                ")
         + rtolDefault + " in a design that sets none)\n"
@@ -96,6 +105,11 @@ Design loadDesignWithOverrides(const Args& args, std::ostream& err)
         setChecked(c, LaunchConditions::WindFrom, from * deg, "wind");
         d.conditions.windLevels.clear();
     }
+    // A weather file named on the command line is relative to the current folder, not the design's.
+    if (auto v = args.value("weather"))
+        d.conditions.weatherFile = std::filesystem::absolute(*v).string();
+    if (auto v = args.value("time"))
+        d.conditions.launchTime_s = parseUtcTime(*v, "--time");
     if (auto v = args.number("rtol"))
         setChecked(d.options.props, SimulationOptions::Rtol, *v, "rtol");
     return d;

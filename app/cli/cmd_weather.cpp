@@ -8,7 +8,7 @@
 #include "Json.h"
 #include "atmosphere/Atmosphere.h"
 #include "atmosphere/Wind.h"
-#include "weather/UtcTime.h"
+#include "util/UtcTime.h"
 #include "weather/WeatherProfile.h"
 
 #include <cmath>

@@ -7,6 +7,7 @@
 #include "io/LoftXmlContext.h"
 #include "model/Simulations.h"
 #include "util/AtomicFile.h"
+#include "util/UtcTime.h"
 
 #include <pugixml.hpp>
 
@@ -129,6 +130,36 @@ void readWindLevels(const LoftXmlContext& ctx, const pugi::xml_node& levels, Lau
     }
 }
 
+// An ISO 8601 UTC instant (util/UtcTime.h) as unix seconds; an error names the file, line and
+// field; an empty text is "not given" (NaN).
+double readUtcTime(const LoftXmlContext& ctx, const pugi::xml_node& node, const std::string& text,
+                   const std::string& field)
+{
+    if (text.empty())
+        return NAN;
+    try {
+        return parseUtcTime(text, field);
+    } catch (const InputError& e) {
+        ctx.fail(node, field, e.message());
+    }
+}
+
+// <launch_time_window start="..." end="..."/>: both given, start not after end.
+void readLaunchWindow(const LoftXmlContext& ctx, const pugi::xml_node& x, LaunchConditions& c,
+                      const std::string& field)
+{
+    static const char* const known[] = {"start", "end", nullptr};
+    ctx.warnUnknownAttributes(x, field, known);
+    const double start = readUtcTime(ctx, x, x.attribute("start").value(), field + "/start");
+    const double end = readUtcTime(ctx, x, x.attribute("end").value(), field + "/end");
+    if (std::isnan(start) || std::isnan(end))
+        ctx.fail(x, field, "needs both start and end (ISO 8601 UTC, e.g. 2023-10-13T12:00:00Z)");
+    if (end < start)
+        ctx.fail(x, field, "end " + formatUtcTime(end) + " is before start " + formatUtcTime(start));
+    c.launchWindowStart_s = start;
+    c.launchWindowEnd_s = end;
+}
+
 void writeConditions(pugi::xml_node parent, const LaunchConditions& c)
 {
     pugi::xml_node cond = parent.append_child("conditions");
@@ -142,6 +173,16 @@ void writeConditions(pugi::xml_node parent, const LaunchConditions& c)
             formatLoftNumber(w.from_rad * fileScale(Quantity::Angle)).c_str();
     }
     appendText(cond, "atmosphere_table", c.atmosphereTable);
+    // The day's weather: written only when set, so designs without it keep their bytes.
+    if (!c.weatherFile.empty())
+        appendText(cond, "weather_file", c.weatherFile);
+    if (!std::isnan(c.launchTime_s))
+        appendText(cond, "launch_time_utc", formatUtcTime(c.launchTime_s));
+    if (c.hasLaunchWindow()) {
+        pugi::xml_node w = cond.append_child("launch_time_window");
+        w.append_attribute("start") = formatUtcTime(c.launchWindowStart_s).c_str();
+        w.append_attribute("end") = formatUtcTime(c.launchWindowEnd_s).c_str();
+    }
 }
 
 void writeOptions(pugi::xml_node parent, const SimulationOptions& o)
@@ -202,6 +243,12 @@ void readConditions(const LoftXmlContext& ctx, const pugi::xml_node& e, LaunchCo
             readWindLevels(ctx, x, c);
         else if (n == "atmosphere_table")
             c.atmosphereTable = trimmedText(x);
+        else if (n == "weather_file")
+            c.weatherFile = trimmedText(x);
+        else if (n == "launch_time_utc")
+            c.launchTime_s = readUtcTime(ctx, x, trimmedText(x), owner + "/launch_time_utc");
+        else if (n == "launch_time_window")
+            readLaunchWindow(ctx, x, c, owner + "/launch_time_window");
         else
             return false;
         return true;

@@ -28,6 +28,16 @@ struct LaunchConditions {
     struct WindLevel { double altitude_m, speed_mps, from_rad; };
     std::vector<WindLevel> windLevels;
     std::string atmosphereTable;  // CSV sounding (path, relative to the design file), or empty
+    // The day's weather: a weather model's NetCDF file or a sounding (path relative to the design
+    // file; core/weather/WeatherProfile.h), or empty. When set it gives the atmosphere and the
+    // wind, before the atmosphere table and the site values (sim/ResolvedDesign.h). The launch
+    // instant (unix seconds, UTC; NaN: not given) picks the profile of a weather model's file.
+    std::string weatherFile;
+    double launchTime_s = NAN;
+    // Monte Carlo draws the launch instant uniformly from [start, end] (unix seconds, UTC) when
+    // both are set (NaN: no window), so each run flies its own hour's weather.
+    double launchWindowStart_s = NAN, launchWindowEnd_s = NAN;
+    bool hasLaunchWindow() const { return !std::isnan(launchWindowStart_s) && !std::isnan(launchWindowEnd_s); }
     double get(Property p) const { return props.get(p); }
 };
 

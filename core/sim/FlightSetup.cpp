@@ -55,7 +55,21 @@ void applyLaunchConditions(FlightSetup& s, const ResolvedDesign& resolved, const
     const Design& design = resolved.design;
     s.siteElevation_m = c.get(LaunchConditions::SiteElevation);
     s.latitude_deg = radToDeg(c.get(LaunchConditions::Latitude));
-    if (!c.atmosphereTable.empty()) {
+    // The day's weather: the profile at this flight's launch instant (precomputed, no file).
+    std::optional<SoundingData> weather;
+    if (!c.weatherFile.empty()) {
+        if (!resolved.refs->weather)
+            throw InputError({design.sourcePath, 0, "weather_file"},
+                             "the weather file '" + c.weatherFile + "' was not read (resolveDesign)");
+        try {
+            weather = resolved.refs->weather->at(c.launchTime_s);
+        } catch (const InputError& e) {
+            throw InputError({design.sourcePath, 0, "launch_time_utc"}, e.what());
+        }
+    }
+    if (weather) {
+        s.atmosphere = Atmosphere::fromSounding(*weather);
+    } else if (!c.atmosphereTable.empty()) {
         if (!resolved.refs->atmosphereTable)
             throw InputError({design.sourcePath, 0, "atmosphere table"},
                              "the atmosphere table '" + c.atmosphereTable + "' was not read (resolveDesign)");
@@ -68,7 +82,9 @@ void applyLaunchConditions(FlightSetup& s, const ResolvedDesign& resolved, const
         s.atmosphere = Atmosphere::withSiteConditions(s.siteElevation_m, NAN, NAN);
     }
 
-    if (!c.windLevels.empty()) {
+    if (weather && !weather->windSpeed_mps.empty()) {
+        s.wind = WindModel::fromSounding(*weather, s.siteElevation_m);
+    } else if (!c.windLevels.empty()) {
         std::vector<double> alt, speed, from;
         for (const auto& l : c.windLevels) {
             alt.push_back(l.altitude_m);

@@ -83,8 +83,10 @@ FlightSetup makeFlightSetup(const ResolvedDesign& design, const FlightPerturbati
                             Warnings* warnings = nullptr);
 
 // Sets the site, atmosphere, wind and rail of `s` from launch conditions `c` (those of `design`
-// or a Monte Carlo draw of them); s.geometry must already be built. An atmosphere table is the
-// one in design.refs. The turbulence series covers turbulenceDuration_s (0:
+// or a Monte Carlo draw of them); s.geometry must already be built. An atmosphere table and a
+// weather file are the ones in design.refs; the weather file's profile is the one at
+// c.launchTime_s (a Monte Carlo draw's own instant), and wins over the table and the site
+// values, its wind over the wind levels and the constant wind (ResolvedDesign.h). The turbulence series covers turbulenceDuration_s (0:
 // kTurbulenceDuration_s, or the maximum flight time if shorter); it is generated sample by
 // sample from its seed, so a shorter series is a prefix of a longer one, and beyond its end it
 // continues mirrored. Throws InputError.

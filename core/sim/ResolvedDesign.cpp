@@ -2,6 +2,7 @@
 
 #include "motor/ResolveMotor.h"
 #include "sim/MotorSetup.h"
+#include "util/Angles.h"
 
 namespace loft {
 
@@ -20,6 +21,30 @@ std::optional<Motor> resolveDesignMotor(const Design& design)
 
 namespace {
 
+// The design's weather file at its site, launch time and window; errors as the header says.
+WeatherSeries readDesignWeather(const Design& design, Warnings* warnings)
+{
+    const LaunchConditions& c = design.conditions;
+    const std::string path = design.resolvePath(c.weatherFile);
+    try {
+        return WeatherSeries::read(path, radToDeg(c.get(LaunchConditions::Latitude)),
+                                   radToDeg(c.get(LaunchConditions::Longitude)), c.launchTime_s,
+                                   c.hasLaunchWindow() ? c.launchWindowStart_s : NAN,
+                                   c.hasLaunchWindow() ? c.launchWindowEnd_s : NAN, warnings);
+    } catch (const InputError& e) {
+        // The weather file's own field, said as the design's field it comes from.
+        const std::string& inner = e.where().field;
+        std::string field = "weather_file";
+        if (inner == "time")
+            field = "launch_time_utc";
+        else if (inner == "time window")
+            field = "launch_time_window";
+        else if (inner == "latitude" || inner == "longitude")
+            field = inner;
+        throw InputError({design.sourcePath, 0, field}, e.what());
+    }
+}
+
 DesignReferences readReferences(const Design& design, const Motor* motor, Warnings* warnings)
 {
     DesignReferences r;
@@ -27,6 +52,8 @@ DesignReferences readReferences(const Design& design, const Motor* motor, Warnin
 
     if (!design.conditions.atmosphereTable.empty())
         r.atmosphereTable = Atmosphere::fromTable(design.resolvePath(design.conditions.atmosphereTable), warnings);
+    if (!design.conditions.weatherFile.empty())
+        r.weather = readDesignWeather(design, warnings);
     const SimulationOptions& o = design.options;
     if (o.get(SimulationOptions::DragModel) == SimulationOptions::DragTable) {
         if (o.dragTablePowerOff.empty())

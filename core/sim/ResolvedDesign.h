@@ -4,20 +4,32 @@
 // resolveDesign() is the only code that opens the files a flight needs: the motor (a library id
 // or a thrust-curve file, "file.eng#DESIGNATION" for one motor of a multi-motor file, with the
 // design's motor settings applied, which may read a propellant-mass curve), the C_D(Mach)
-// tables of the table drag model and the atmosphere table. The CLI, the app and Monte Carlo all
-// call it; makeFlightSetup(ResolvedDesign) then opens no file, so a Monte Carlo draw that
-// changes the rocket reads nothing. Weather files and flight logs join DesignReferences when a
-// design can name them.
+// tables of the table drag model, the atmosphere table and the weather file. The CLI, the app and
+// Monte Carlo all call it; makeFlightSetup(ResolvedDesign) then opens no file, so a Monte Carlo
+// draw that changes the rocket or the launch time reads nothing.
+//
+// The weather file (LaunchConditions::weatherFile) is read once at the site's latitude and
+// longitude, for the launch time and, when the conditions hold a launch window, for every
+// instant of the window (weather/WeatherSeries.h). Precedence of the air a flight flies
+// (FlightSetup.h applyLaunchConditions): the weather file, else the atmosphere table, else the
+// site temperature and pressure (use_site_atmosphere), else the standard atmosphere; and for the
+// wind: the weather file's (when it has wind), else the wind levels, else the constant wind.
+// Errors of the weather file name the design file and the field: "weather_file" (missing or
+// unreadable file, bad contents: the message names the weather file), "launch_time_utc" (no
+// time for a weather model's file, a time outside its times), "launch_time_window", "latitude"
+// or "longitude" (the site outside its grid).
 //
 // Rules (one set, for every reference): a relative path is relative to the design file's folder
 // (resolveBeside, util/RelativePath.h), never to the current folder; a motor reference that is
 // no file there and does not look like a path is a library id. Every error is an InputError
-// naming the design file and the field ("motor", "drag table", "atmosphere table").
+// naming the design file and the field ("motor", "drag table", "atmosphere table", the weather
+// fields above).
 #include "atmosphere/Atmosphere.h"
 #include "aero/DragTable.h"
 #include "model/Design.h"
 #include "motor/Motor.h"
 #include "util/InputError.h"
+#include "weather/WeatherSeries.h"
 
 #include <memory>
 #include <optional>
@@ -28,6 +40,7 @@ struct DesignReferences {
     std::optional<Motor> motor;                          // nullopt: the design names no motor
     std::optional<DragTable> dragPowerOff, dragPowerOn;  // read for the table drag model only
     std::optional<Atmosphere> atmosphereTable;           // read when the conditions name one
+    std::optional<WeatherSeries> weather;                // read when the conditions name a file
 };
 
 struct ResolvedDesign {

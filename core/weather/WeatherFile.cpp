@@ -3,7 +3,7 @@
 #include "atmosphere/IsaProfile.h"
 #include "atmosphere/Wind.h"
 #include "weather/NetcdfFile.h"
-#include "weather/UtcTime.h"
+#include "util/UtcTime.h"
 
 #include <algorithm>
 #include <cctype>

@@ -11,7 +11,7 @@
 //  - small files written with ncgen for the hand-calculated cases and the broken ones.
 #include "atmosphere/Atmosphere.h"
 #include "atmosphere/Wind.h"
-#include "weather/UtcTime.h"
+#include "util/UtcTime.h"
 #include "weather/WeatherFile.h"
 #include "weather/WeatherProfile.h"
 

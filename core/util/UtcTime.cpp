@@ -1,4 +1,4 @@
-#include "weather/UtcTime.h"
+#include "util/UtcTime.h"
 
 #include "util/InputError.h"
 
