@@ -6,7 +6,8 @@
 //   <loft version="1">
 //     <rocket name="...">  ...stages and parts, one element per component (io/LoftComponents.h)
 //     <motor ref="AeroTech:K550W" />
-//     <conditions> ...LaunchConditions properties, <wind_levels>, <atmosphere_table>
+//     <conditions> ...LaunchConditions properties, <wind_levels>, <atmosphere_table>,
+//                  <weather_file>, <launch_time_utc>, <launch_time_window start end>
 //     <simulation> ...SimulationOptions properties, <drag_table_power_off>, <drag_table_power_on>
 //     <dispersion> ...DispersionSettings properties
 //   </loft>

@@ -174,6 +174,24 @@ void TestLoftErrors::invalidValueNamesFileLineField_data()
         "<level altitude=\"100\" speed=\"3\"/>\n"
         "</wind_levels>\n</conditions>\n</loft>\n",
         "<level", "conditions/wind_levels/from", "from is missing");
+    row("launch time not UTC",
+        "<loft version=\"1\">\n<conditions>\n  <launch_time_utc>2023-10-13T12:00:00+02:00</launch_time_utc>\n"
+        "</conditions>\n</loft>\n",
+        "<launch_time_utc>", "conditions/launch_time_utc", "UTC");
+    row("launch time not a time",
+        "<loft version=\"1\">\n<conditions>\n  <launch_time_utc>noon</launch_time_utc>\n"
+        "</conditions>\n</loft>\n",
+        "<launch_time_utc>", "conditions/launch_time_utc", "noon");
+    row("launch window reversed",
+        "<loft version=\"1\">\n<conditions>\n"
+        "  <launch_time_window start=\"2023-10-13T15:00:00Z\" end=\"2023-10-13T12:00:00Z\"/>\n"
+        "</conditions>\n</loft>\n",
+        "<launch_time_window", "conditions/launch_time_window", "before start");
+    row("launch window without end",
+        "<loft version=\"1\">\n<conditions>\n"
+        "  <launch_time_window start=\"2023-10-13T15:00:00Z\"/>\n"
+        "</conditions>\n</loft>\n",
+        "<launch_time_window", "conditions/launch_time_window", "needs both start and end");
     row("simulation value",
         "<loft version=\"1\">\n<simulation>\n  <rtol>0.5</rtol>\n</simulation>\n</loft>\n",
         "<rtol>", "simulation/rtol", "must be at most 0.01");

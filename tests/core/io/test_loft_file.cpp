@@ -161,10 +161,36 @@ private slots:
     void writeFailureKeepsOldFile();
     void readMissingFileNamesIt();
     void motorSettingsRoundTrip();
+    void weatherRoundTrip();
 };
 
 // The <motor> element's design numbers: read as written (SI, from the nozzle end), written back
 // only when set, byte-stable; an old file's bare <motor ref> has none; bad values are errors.
+// The day's weather: file, launch time and window are read as written (ISO 8601 UTC to unix
+// seconds: 2023-10-13T12:00:00Z is 19643 days * 86400 s + 12 h after 1970-01-01) and written back
+// the same; a design without them writes none of the three.
+void TestLoftFile::weatherRoundTrip()
+{
+    const std::string xml = "<loft version=\"1\"><conditions>"
+                            "<weather_file>../weather/euroc.nc</weather_file>"
+                            "<launch_time_utc>2023-10-13T12:00:00Z</launch_time_utc>"
+                            "<launch_time_window start=\"2023-10-13T10:00:00Z\" end=\"2023-10-13T16:30:00Z\"/>"
+                            "</conditions></loft>";
+    Warnings w;
+    const Design d = parseLoft(xml, kFile, &w);
+    QVERIFY(w.empty());
+    QCOMPARE(d.conditions.weatherFile, std::string("../weather/euroc.nc"));
+    QCOMPARE(d.conditions.launchTime_s, 19643.0 * 86400 + 12 * 3600);
+    QCOMPARE(d.conditions.launchWindowStart_s, 19643.0 * 86400 + 10 * 3600);
+    QCOMPARE(d.conditions.launchWindowEnd_s, 19643.0 * 86400 + 16.5 * 3600);
+    const std::string once = serializeLoft(d);
+    QVERIFY(once.find("<launch_time_utc>2023-10-13T12:00:00Z</launch_time_utc>") != std::string::npos);
+    QCOMPARE(serializeLoft(parseLoft(once, kFile)), once);
+    const std::string plain = serializeLoft(Design());
+    for (const char* e : {"weather_file", "launch_time_utc", "launch_time_window"})
+        QVERIFY2(plain.find(e) == std::string::npos, e);
+}
+
 void TestLoftFile::motorSettingsRoundTrip()
 {
     const std::string xml =

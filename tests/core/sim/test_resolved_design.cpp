@@ -6,6 +6,8 @@
 #include "TestRockets.h"
 #include "sim/FlightSimulator.h"
 #include "sim/ResolvedDesign.h"
+#include "util/Angles.h"
+#include "util/UtcTime.h"
 
 #include <QDir>
 #include <QFile>
@@ -36,6 +38,35 @@ Design designIn(const QTemporaryDir& dir)
     d.options.dragTablePowerOff = "cd.csv";
     d.conditions.atmosphereTable = "sounding.csv";
     return d;
+}
+
+// The Bella Lui launch (RocketPy's bella_lui_flight_sim.ipynb: Environment(latitude=47.213476,
+// longitude=9.003336, date=(2020, 2, 22, 13), elevation=407) with this ERA5 file) with the
+// ERA5 file beside the design, and the sounding table and site values too, so that precedence
+// shows.
+Design bellaLuiIn(const QTemporaryDir& dir)
+{
+    Design d = designIn(dir);
+    if (!QFile::copy(q(sharedPath("validation-inputs/weather/bella_lui_weather_data_ERA5.nc")), dir.filePath("era5.nc")))
+        qFatal("cannot copy the Bella Lui ERA5 file");
+    LaunchConditions& c = d.conditions;
+    c.props.set(LaunchConditions::SiteElevation, 407);
+    c.props.set(LaunchConditions::Latitude, degToRad(47.213476));
+    c.props.set(LaunchConditions::Longitude, degToRad(9.003336));
+    c.props.set(LaunchConditions::UseSiteAtmosphere, 1);
+    c.props.set(LaunchConditions::SiteTemperature, 250);
+    c.props.set(LaunchConditions::SitePressure, 96000);
+    c.props.set(LaunchConditions::WindSpeed, 10);
+    c.props.set(LaunchConditions::WindFrom, 0);
+    c.weatherFile = "era5.nc";
+    c.launchTime_s = parseUtcTime("2020-02-22T13:00:00Z");
+    return d;
+}
+
+double surfaceTemperature(const Design& d)
+{
+    const FlightSetup s = makeFlightSetup(resolveDesign(d));
+    return s.atmosphere.at(s.siteElevation_m).temperature_K;
 }
 
 } // namespace
@@ -138,6 +169,63 @@ private slots:
         const FlightResult after = simulateFlight(makeFlightSetup(r));
         QCOMPARE(after.apogee_m, before.apogee_m);
         QCOMPARE(after.flightTime_s, before.flightTime_s);
+    }
+
+    // Precedence of the air: weather file > atmosphere table > site values > ISA. References:
+    // the weather file's surface values are those RocketPy's notebook prints for the same file,
+    // site and time (env.info(): "Surface Temperature: 286.63 K"; surface wind 1.26 m/s from
+    // 213.21 deg, bella_lui.loft's comment); the table's are its own rows, linear in altitude:
+    // 20 C - 11 K * 407 / 1500 = 290.165 K; the site value is the design's 250 K.
+    void weatherFileThenTableThenSite()
+    {
+        QTemporaryDir dir;
+        Design d = bellaLuiIn(dir);
+        const FlightSetup s = makeFlightSetup(resolveDesign(d));
+        QVERIFY(std::fabs(s.atmosphere.at(407).temperature_K - 286.63) < 0.05);
+        const WindSample w = s.wind.meanVelocityAt(0);
+        QVERIFY(std::fabs(std::hypot(w.east_mps, w.north_mps) - 1.26) < 0.01);
+        QVERIFY(std::fabs(fromDirectionOf(w) - 213.21) < 1.0);
+        d.conditions.weatherFile.clear();
+        QVERIFY(std::fabs(surfaceTemperature(d) - (293.15 - 11.0 * 407 / 1500)) < 1e-9);
+        const FlightSetup noWeather = makeFlightSetup(resolveDesign(d));
+        QVERIFY(std::fabs(noWeather.wind.meanSpeedAt(0) - 10.0) < 1e-12);  // the design's own wind
+        d.conditions.atmosphereTable.clear();
+        QVERIFY(std::fabs(surfaceTemperature(d) - 250.0) < 1e-9);
+    }
+
+    // The weather's errors name the design file and the design's field.
+    void weatherErrorsNameTheDesignField_data()
+    {
+        QTest::addColumn<QString>("what");
+        QTest::addColumn<QString>("field");
+        QTest::newRow("missing file") << "missing" << "weather_file";
+        QTest::newRow("no launch time") << "no time" << "launch_time_utc";
+        QTest::newRow("time outside the file") << "late" << "launch_time_utc";
+        QTest::newRow("window outside the file") << "window" << "launch_time_window";
+        QTest::newRow("site outside the grid") << "far" << "latitude";
+    }
+    void weatherErrorsNameTheDesignField()
+    {
+        QFETCH(QString, what);
+        QFETCH(QString, field);
+        QTemporaryDir dir;
+        Design d = bellaLuiIn(dir);
+        LaunchConditions& c = d.conditions;
+        if (what == "missing")
+            c.weatherFile = "none.nc";
+        else if (what == "no time")
+            c.launchTime_s = NAN;
+        else if (what == "late")
+            c.launchTime_s = parseUtcTime("2020-02-23T12:00:00Z");  // the file ends 2020-02-22T18:00
+        else if (what == "far")
+            c.props.set(LaunchConditions::Latitude, degToRad(40.0));  // the grid is 46..48 N
+        if (what == "window") {
+            c.launchWindowStart_s = parseUtcTime("2020-02-22T12:00:00Z");
+            c.launchWindowEnd_s = parseUtcTime("2020-02-22T20:00:00Z");
+        }
+        const InputError e = expectInputError([&] { resolveDesign(d); });
+        QCOMPARE(q(e.where().file), q(d.sourcePath));
+        QCOMPARE(q(e.where().field), field);
     }
 
     // A setup built for a reference the resolved design does not hold (a design changed after
