@@ -38,7 +38,8 @@ const std::string& flightOptionsHelp()
            "  --weather FILE                fly the day's weather: a weather model's NetCDF file (ERA5,\n"
            "                                GFS) or a sounding (Wyoming TEXT:LIST, sounding CSV), at the\n"
            "                                design's latitude and longitude; replaces the design's weather\n"
-           "                                file, atmosphere and wind (loft-cli weather shows the profile)\n"
+           "                                file, atmosphere and wind (loft-cli weather shows the profile);\n"
+           "                                none: fly without the design's weather file\n"
            "  --time T                      launch time, UTC, ISO 8601 (2023-10-13T12:00:00Z): picks the\n"
            "                                weather file's profile (default: the design's launch time)\n"
            "  --rtol X                      integrator relative tolerance (default: the design's own,\n"
@@ -107,7 +108,7 @@ Design loadDesignWithOverrides(const Args& args, std::ostream& err)
     }
     // A weather file named on the command line is relative to the current folder, not the design's.
     if (auto v = args.value("weather"))
-        d.conditions.weatherFile = std::filesystem::absolute(*v).string();
+        d.conditions.weatherFile = *v == "none" ? std::string() : std::filesystem::absolute(*v).string();
     if (auto v = args.value("time"))
         d.conditions.launchTime_s = parseUtcTime(*v, "--time");
     if (auto v = args.number("rtol"))

@@ -8,6 +8,7 @@
 #include "montecarlo/MonteCarlo.h"
 #include "report/MonteCarloReportXml.h"
 #include "report/SamplesCsv.h"
+#include "util/UtcTime.h"
 
 #include <unistd.h>
 
@@ -34,12 +35,16 @@ const char* kHelp =
     "  --samples-csv FILE            one row per run: inputs, then outputs (units in the\n"
     "                                header), after '#' lines with what a merge needs\n"
     "  --report-xml FILE             XML report (docs/report-format.md)\n"
+    "  --time-window START/END       draw each run's launch time uniformly between two UTC\n"
+    "                                instants (2023-10-13T10:00:00Z/2023-10-13T16:00:00Z) and fly\n"
+    "                                that instant's weather (needs a weather file: the design's\n"
+    "                                or --weather); replaces the design's launch window\n"
     "  --json                        print one JSON object instead of a table\n";
 
 int runMonteCarloCommand(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err)
 {
     std::set<std::string> values = flightValueOptions();
-    values.insert({"runs", "first-run", "seed", "threads", "samples-csv", "report-xml"});
+    values.insert({"runs", "first-run", "seed", "threads", "samples-csv", "report-xml", "time-window"});
     const Args args(argv, values, {"json", "help"});
     if (args.flag("help")) {
         out << kHelp << flightOptionsHelp()
@@ -47,7 +52,21 @@ int runMonteCarloCommand(const std::vector<std::string>& argv, std::ostream& out
                "simulated, 2 bad usage or input.\n";
         return Ok;
     }
-    const Design design = loadDesignWithOverrides(args, err);
+    Design design = loadDesignWithOverrides(args, err);
+    if (auto v = args.value("time-window")) {
+        const auto slash = v->find('/');
+        if (slash == std::string::npos)
+            throw UsageError("option --time-window: expected START/END in UTC, e.g. "
+                             "2023-10-13T10:00:00Z/2023-10-13T16:00:00Z, got '" + *v + "'");
+        const double start = parseUtcTime(v->substr(0, slash), "--time-window");
+        const double end = parseUtcTime(v->substr(slash + 1), "--time-window");
+        if (!(end > start))
+            throw UsageError("option --time-window: the end must be after the start");
+        if (design.conditions.weatherFile.empty())
+            throw UsageError("option --time-window: the design has no weather file (give --weather FILE)");
+        design.conditions.launchWindowStart_s = start;
+        design.conditions.launchWindowEnd_s = end;
+    }
     MonteCarloSettings s = settingsFrom(design.dispersion);
     if (auto v = args.integer("runs")) {
         if (*v < 1)

@@ -211,6 +211,21 @@ DispersionPlan::DispersionPlan(const Design& nominal)
         add(info, e);
     }
 
+    // The launch instant, uniform over the window: the weather of each run's own instant.
+    if (!lc.weatherFile.empty() && lc.hasLaunchWindow() && lc.launchWindowEnd_s > lc.launchWindowStart_s) {
+        InputInfo info;
+        info.key = "conditions/launch_time";
+        info.label = "Launch time";
+        info.unit = "s";
+        info.quantity = Quantity::Time;
+        info.distribution = "uniform";
+        info.min = lc.launchWindowStart_s;
+        info.max = lc.launchWindowEnd_s;
+        info.mean = 0.5 * (info.min + info.max);
+        info.sigma = (info.max - info.min) / std::sqrt(12.0);
+        add(info, Entry{Target::LaunchTime, -1, -1, false, false});
+    }
+
     // 3. Simulation options.
     addSampled(nominal.options.props, "simulation/", "", Target::OptionProperty, -1);
 
@@ -266,6 +281,10 @@ std::vector<double> DispersionPlan::draw(uint64_t seed, long run) const
             v[i] = static_cast<double>(rs.nextU64() >> 32);
             continue;
         }
+        if (e.target == Target::LaunchTime) {
+            v[i] = in.min + (in.max - in.min) * rs.uniformOpen();
+            continue;
+        }
         double x = rs.truncatedNormal(in.mean, in.sigma, in.min, in.max);
         if (e.integral) {
             x = std::clamp(std::round(x), std::ceil(in.min), std::floor(in.max));
@@ -317,6 +336,7 @@ void DispersionPlan::applyToConditions(LaunchConditions& c, const std::vector<do
         case Target::SitePressure:
             cp.setUnchecked(e.property, x);
             break;
+        case Target::LaunchTime: c.launchTime_s = x; break;
         case Target::RailAngleSigned: railSigned = x; railDispersed = true; break;
         case Target::RailAzimuth: cp.setUnchecked(e.property, x); railDispersed = true; break;
         case Target::WindSpeedSigned: windSigned = x; windDispersed = true; break;

@@ -13,6 +13,10 @@
 //     azimuth, wind speed and direction, site temperature and pressure (combined with any
 //     per-value sigma of the same condition as independent errors: sigma = hypot(a, b)), and a
 //     new turbulence seed per run (when the turbulence intensity is > 0 or dispersed).
+//  3. with a weather file and a launch window (LaunchConditions::hasLaunchWindow), the launch
+//     instant "conditions/launch_time" (unix seconds, UTC), uniform over the window: each run
+//     flies the weather of its own instant (the profiles were read by resolveDesign, so a run
+//     opens no file; weather/WeatherSeries.h).
 // Keys are unique (a repeated one gets "#2", "#3", ...).
 //
 // Distributions: every input but the turbulence seed is normal with the nominal value as mean,
@@ -52,8 +56,10 @@ struct InputInfo {
     double min = -std::numeric_limits<double>::infinity();
     double max = std::numeric_limits<double>::infinity();
     Quantity quantity = Quantity::Ratio;   // for unit conversion at the edges (degrees in files)
-    std::string distribution = "normal";   // "normal" (truncated to [min, max]) or "seed"
+    std::string distribution = "normal";   // "normal" (truncated to [min, max]), "seed"
                                            // (uniform integer in [0, 2^32 - 1]; mean and sigma 0)
+                                           // or "uniform" (in [min, max]; mean and sigma are the
+                                           // uniform's: midpoint and width / sqrt(12))
 };
 
 // The factors of one draw that apply to the flight setup rather than to the design.
@@ -88,7 +94,7 @@ private:
     enum class Target {
         ComponentProperty, ConditionProperty, OptionProperty, RailAngleSigned, RailAzimuth,
         WindSpeedSigned, WindFrom, WindSpeedOffset, WindFromOffset, SiteTemperature, SitePressure,
-        TurbulenceSeed, ThrustScale, BurnTimeScale, MotorMassScale, RocketMassScale, RocketCgShift,
+        TurbulenceSeed, LaunchTime, ThrustScale, BurnTimeScale, MotorMassScale, RocketMassScale, RocketCgShift,
         CdScale, CnaScale, CpShift, ChuteCdScale
     };
     struct Entry {

@@ -193,7 +193,7 @@ void summarizeMonteCarlo(MonteCarloResult& r)
 
     r.sensitivity.clear();
     for (size_t k = 0; k < r.inputs.size(); ++k) {
-        if (r.inputs[k].distribution != "normal")
+        if (r.inputs[k].distribution == "seed")  // a seed's value has no order
             continue;
         // In file units, as the samples CSV holds them (MonteCarlo.h: merged shards match).
         const double scale = fileScale(r.inputs[k].quantity);

@@ -9,6 +9,9 @@
 #include "model/FinSet.h"
 #include "report/SamplesCsv.h"
 #include "sim/FlightSimulator.h"
+#include "util/Angles.h"
+#include "util/UtcTime.h"
+#include "weather/WeatherFile.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -73,6 +76,26 @@ bool sameFlight(const FlightResult& a, const RunRecord& b)
            && a.railExitVelocity_mps == b.railExitVelocity_mps && a.minStabilityPowered_cal == b.minStability_cal
            && a.landingEast_m == b.landingEast_m && a.landingNorth_m == b.landingNorth_m
            && a.flightTime_s == b.flightTime_s && a.groundHitVelocity_mps == b.groundHitVelocity_mps;
+}
+
+const std::string kEuroc2023 = std::string(LOFT_SHARED_DIR) + "/validation-inputs/weather/euroc_2023_all_windows.nc";
+constexpr double kEurocLat = 39.389, kEurocLon = -8.288, kEurocElevation = 160;  // Ponte de Sor
+
+// The example flown at EuRoC in the day's ERA5 weather, with only the launch time drawn, from
+// the 8 hours of 13 October 2023 the file holds from 08:00 to 16:00 UTC.
+Design inLaunchWindow()
+{
+    Design d = example();
+    removeAllSigmas(d);
+    LaunchConditions& c = d.conditions;
+    c.props.set(LaunchConditions::Latitude, degToRad(kEurocLat));
+    c.props.set(LaunchConditions::Longitude, degToRad(kEurocLon));
+    c.props.set(LaunchConditions::SiteElevation, kEurocElevation);
+    c.weatherFile = kEuroc2023;
+    c.launchTime_s = parseUtcTime("2023-10-13T12:00:00Z");
+    c.launchWindowStart_s = parseUtcTime("2023-10-13T08:00:00Z");
+    c.launchWindowEnd_s = parseUtcTime("2023-10-13T16:00:00Z");
+    return d;
 }
 
 } // namespace
@@ -331,6 +354,51 @@ private slots:
     // table and atmosphere table are read by resolveDesign, then deleted; a Monte Carlo whose
     // draws rebuild the rocket (a fin-span sigma: the full path of DrawSetup.h) flies exactly
     // the runs it flew while the files existed.
+    // A launch window: each run draws its instant uniformly in the window and flies that
+    // instant's weather. Reference for the wind a run meets: the weather file's own profile at
+    // the drawn instant (WeatherFile::profileAt, tested against ncdump in tests/core/weather),
+    // read here afresh; the runs' landing points spread with the hours' wind; the same seed
+    // gives the same bytes, and a shard of the runs is the same runs.
+    void launchWindowFliesEachRunsHour()
+    {
+        const Design d = inLaunchWindow();
+        const DispersionPlan plan(d);
+        QCOMPARE(plan.inputs().size(), size_t(1));
+        QCOMPARE(QString::fromStdString(plan.inputs()[0].key), QString("conditions/launch_time"));
+        const ResolvedDesign r = resolveDesign(d);
+        const MonteCarloResult a = runMonteCarlo(r, settings(16, 9, 2));
+        const WeatherFile file = WeatherFile::open(kEuroc2023);
+        const FlightSetup nominal = makeFlightSetup(r);
+        double eastMin = 1e9, eastMax = -1e9, tMin = 1e30, tMax = -1e30;
+        for (const RunRecord& run : a.runs) {
+            QVERIFY2(run.ok, run.failure.c_str());
+            const double t = run.inputs.at(0);
+            QVERIFY(t > d.conditions.launchWindowStart_s && t < d.conditions.launchWindowEnd_s);
+            tMin = std::min(tMin, t);
+            tMax = std::max(tMax, t);
+            eastMin = std::min(eastMin, run.landingEast_m);
+            eastMax = std::max(eastMax, run.landingEast_m);
+            const FlightSetup s = setupForDraw(r, nominal, plan, run.inputs);
+            const WindModel want = WindModel::fromSounding(file.profileAt(kEurocLat, kEurocLon, t), kEurocElevation);
+            for (double h : {0.0, 500.0, 1500.0}) {
+                const WindSample got = s.wind.meanVelocityAt(h), ref = want.meanVelocityAt(h);
+                QVERIFY2(std::fabs(got.east_mps - ref.east_mps) < 1e-6 && std::fabs(got.north_mps - ref.north_mps) < 1e-6,
+                         qPrintable(QString("run %1 at %2 m").arg(run.index).arg(h)));
+            }
+        }
+        QVERIFY(tMax - tMin > 3 * 3600);  // 16 uniform draws over 8 h: the spread is hours
+        QVERIFY2(eastMax - eastMin > 10, qPrintable(QString::number(eastMax - eastMin)));
+        QCOMPARE(csvOf(runMonteCarlo(r, settings(16, 9, 1))), csvOf(a));
+        QVERIFY(csvOf(runMonteCarlo(r, settings(16, 10, 2))) != csvOf(a));
+        MonteCarloSettings shard = settings(8, 9, 2);
+        shard.firstRun = 8;
+        const MonteCarloResult b = runMonteCarlo(r, shard);
+        for (size_t i = 0; i < b.runs.size(); ++i) {
+            QCOMPARE(b.runs[i].inputs, a.runs[i + 8].inputs);
+            QCOMPARE(b.runs[i].apogee_m, a.runs[i + 8].apogee_m);
+        }
+    }
+
     void runOpensNoFileAfterItsStart()
     {
         QTemporaryDir dir;
