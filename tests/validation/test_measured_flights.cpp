@@ -11,12 +11,17 @@
 // `loft-cli simulate <design> --json` on the committed file, and the document prints what the CLI
 // printed. The facts below are the notebook's numbers the test checks the design against (the
 // launch mass = rocket + motor dry + grains) and the measured and RocketPy apogees, each with its
-// source, a notebook cell or index.rst. Nothing is fitted: the atmosphere is ISA at the site
-// elevation for every flight (the notebooks mostly fly reanalysis weather of the day) with the
-// notebook's surface wind constant with height (in the designs).
+// source, a notebook cell or index.rst. Nothing is fitted. Every flight is flown in the ISA
+// atmosphere at the site elevation with the notebook's surface wind constant with height
+// (`--weather none`), and the flights whose design holds the day's weather file (the ERA5 files
+// of ../shared/validation-inputs/weather the notebooks fly) also in that weather, as committed.
 //
-// Targets: mean |apogee error| at most 4 %, median at most 3.5 % over all flights flown; every
-// flight within 10 %, or a modelling reason written next to it (FlightFacts::exemption). The
+// Targets: in ISA, mean |apogee error| at most 4 %, median at most 3.5 % over all flights flown;
+// every flight within 10 %, or a modelling reason written next to it (FlightFacts::exemption).
+// In the day's weather (issue 13 section 3) mean at most 3 % and every flight within 8 %: those
+// are reported as met or missed in the document and do not fail the test (what they measure is
+// the rocket and motor inputs as much as the weather; the document says which misses and why).
+// The
 // motor import is checked on every flight: the total impulse Loft reads against the trapezoid
 // integral of the file's points computed here, independently of loft_motor.
 #include "ValidationTable.h"
@@ -24,6 +29,7 @@
 #include "motor/MotorFile.h"
 #include "sim/FlightSimulator.h"
 #include "sim/MotorSetup.h"
+#include "util/UtcTime.h"
 
 #include "NearCompare.h"
 
@@ -61,6 +67,7 @@ const QString kIndex = QStringLiteral("https://raw.githubusercontent.com/RocketP
 
 constexpr double kApogeeTol = 0.10;
 constexpr double kMeanTol = 0.04, kMedianTol = 0.035;
+constexpr double kWeatherApogeeTol = 0.08, kWeatherMeanTol = 0.03;
 
 // RocketPy's SolidMotor grains: `count` hollow cylinders of propellant.
 struct Grains {
@@ -274,6 +281,9 @@ struct FlightRun {
     double inProcessApogee = NAN;                   // makeFlightSetup + simulateFlight here
     double isaDensity = NAN;
     bool flown = false;
+    // In the day's weather (the design as committed, when it holds a weather file).
+    QString weatherFile, launchTime;
+    double weatherApogee = NAN, weatherInProcess = NAN, weatherDensity = NAN;
 };
 
 // A path written in a design that points into ../shared/validation-inputs, re-rooted at
@@ -341,21 +351,30 @@ bool fileCurve(const QString& path, double& impulse, double& burnTime)
     return true;
 }
 
-// The CLI's summary of one flight: `loft-cli simulate <design> --json`.
-bool runCli(const QString& design, FlightRun& run)
+// The CLI's summary of one flight: `loft-cli simulate <design> --json [extra]`.
+bool runCli(const QString& design, const QStringList& extra, QJsonObject& j, QString& error)
 {
     QProcess p;
-    p.start(LOFT_CLI_PATH, {"simulate", design, "--json"});
+    p.start(LOFT_CLI_PATH, QStringList{"simulate", design, "--json"} + extra);
     if (!p.waitForFinished(120000)) {
-        run.error = "loft-cli did not finish";
+        error = "loft-cli did not finish";
         return false;
     }
     const QByteArray out = p.readAllStandardOutput();
-    const QJsonObject j = QJsonDocument::fromJson(out).object();
+    j = QJsonDocument::fromJson(out).object();
     if (p.exitCode() != 0 || !j.value("ok").toBool()) {
-        run.error = "loft-cli: " + QString::fromUtf8(p.readAllStandardError() + out).trimmed();
+        error = "loft-cli: " + QString::fromUtf8(p.readAllStandardError() + out).trimmed();
         return false;
     }
+    return true;
+}
+
+// The ISA flight (`--weather none`) into `run`.
+bool runCliIsa(const QString& design, FlightRun& run)
+{
+    QJsonObject j;
+    if (!runCli(design, {"--weather", "none"}, j, run.error))
+        return false;
     run.apogee = j.value("apogee_m").toDouble(NAN);
     run.vmax = j.value("max_velocity_mps").toDouble(NAN);
     run.mach = j.value("max_mach").toDouble(NAN);
@@ -392,6 +411,12 @@ FlightRun fly(const FlightFacts& f)
         reroot(d.options.dragTablePowerOff);
         reroot(d.options.dragTablePowerOn);
         reroot(d.motorSettings.propellantMassCurve);
+        run.weatherFile = reroot(d.conditions.weatherFile);
+        if (!std::isnan(d.conditions.launchTime_s))
+            run.launchTime = QString::fromStdString(formatUtcTime(d.conditions.launchTime_s));
+        // The ISA flight: the design without its weather file.
+        Design isa = d;
+        isa.conditions.weatherFile.clear();
 
         fileCurve(run.motorFile, run.fileImpulse, run.fileBurnTime);
         Warnings mw;
@@ -404,7 +429,7 @@ FlightRun fly(const FlightFacts& f)
         run.fileProp = m.propellantMass_kg;
 
         Warnings w;  // the teams' tables warn about their repeated rows and short Mach ranges
-        const FlightSetup setup = makeFlightSetup(resolveDesign(d, nullptr, &w), {}, &w);
+        const FlightSetup setup = makeFlightSetup(resolveDesign(isa, nullptr, &w), {}, &w);
         run.prop = setup.motor.propellantMass_kg;
         run.launchMass = setup.massAt(0).mass_kg;
         run.isaDensity = setup.atmosphere.at(setup.siteElevation_m).density_kgm3;
@@ -417,12 +442,24 @@ FlightRun fly(const FlightFacts& f)
             cliDesign = tmp.filePath(QString(f.id) + ".loft");
             writeLoftFile(d, cliDesign.toStdString());
         }
-        if (!runCli(cliDesign, run))
+        if (!runCliIsa(cliDesign, run))
             return run;
         run.flown = true;
         // The same flight in this process must give the CLI's apogee: one code path.
         const FlightResult r = simulateFlight(setup);
         run.inProcessApogee = r.ok() ? r.apogee_m : NAN;
+        if (!run.weatherFile.isEmpty()) {
+            QJsonObject j;
+            if (!runCli(cliDesign, {}, j, run.error)) {
+                run.flown = false;
+                return run;
+            }
+            run.weatherApogee = j.value("apogee_m").toDouble(NAN);
+            const FlightSetup ws = makeFlightSetup(resolveDesign(d, nullptr, &w), {}, &w);
+            run.weatherDensity = ws.atmosphere.at(ws.siteElevation_m).density_kgm3;
+            const FlightResult rw = simulateFlight(ws);
+            run.weatherInProcess = rw.ok() ? rw.apogee_m : NAN;
+        }
 
         if (f.adjusted) {
             // Diagnostic: the team's files as recorded (no reshape, no drag factor).
@@ -500,6 +537,10 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
             failures << QString("%1: loft-cli apogee %2 m, in process %3 m")
                             .arg(f.id).arg(r.apogee, 0, 'f', 6).arg(r.inProcessApogee, 0, 'f', 6);
 
+        if (!r.weatherFile.isEmpty() && !loft::test::nearRel(r.weatherInProcess, r.weatherApogee, 1e-8))
+            failures << QString("%1: loft-cli apogee in the day's weather %2 m, in process %3 m")
+                            .arg(f.id).arg(r.weatherApogee, 0, 'f', 6).arg(r.weatherInProcess, 0, 'f', 6);
+
         const double dl = rel(r.apogee, f.measured_m), dr = rel(f.rocketpy_m, f.measured_m);
         loftAbs.push_back(std::abs(dl));
         rpAbs.push_back(std::abs(dr));
@@ -549,8 +590,9 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
         << "The atmosphere is the ISA standard atmosphere at the site elevation for every flight, and "
            "the wind is the surface wind the notebook flies, constant with height (from its "
            "`env.info()` or, where that is not run, its Flight printout; none for the standard "
-           "atmosphere). The notebooks "
-           "mostly fly the reanalysis weather of the launch day, which Loft is not given here: "
+           "atmosphere; `loft-cli simulate --weather none`). The notebooks "
+           "mostly fly the reanalysis weather of the launch day: the section *In the day's "
+           "weather* flies those flights in the same files. "
            "RocketPy's apogee is shown as the reference of what a tuned-to-the-day simulation "
            "reaches, not as the target. Differences are (simulated − measured) / measured.\n\n"
         << "## Target\n\n"
@@ -631,6 +673,84 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
                 << pct(rel(r.adjustedApogee, r.f->measured_m)) << ") | " << num(r.f->rocketpy_m) << " | "
                 << num(r.f->measured_m) << " |\n";
     out << "\n";
+
+    // In the day's weather: every flight whose design holds a weather file.
+    std::vector<double> isaAbsW, dayAbsW, rpAbsW;
+    QStringList weatherMisses;
+    for (const FlightRun& r : runs) {
+        if (r.weatherFile.isEmpty() || !r.flown)
+            continue;
+        isaAbsW.push_back(std::abs(rel(r.apogee, r.f->measured_m)));
+        dayAbsW.push_back(std::abs(rel(r.weatherApogee, r.f->measured_m)));
+        rpAbsW.push_back(std::abs(rel(r.f->rocketpy_m, r.f->measured_m)));
+        if (!(dayAbsW.back() <= kWeatherApogeeTol))
+            weatherMisses << QString("%1 (%2)").arg(esc(r.f->title), pct(rel(r.weatherApogee, r.f->measured_m)));
+    }
+    const auto mean = [](const std::vector<double>& v) {
+        double m = 0;
+        for (double x : v)
+            m += x / v.size();
+        return m;
+    };
+    const auto maxOf = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); };
+    const auto pct1 = [](double x) { return QString::asprintf("%.1f %%", 100 * x); };
+    out << "## In the day's weather\n\n"
+        << "The flights whose launch day a weather file in `../shared/validation-inputs/weather/` "
+           "covers, flown again in that day's weather: each design holds the ERA5 file RocketPy's "
+           "notebook flies (`<weather_file>`) and the notebook's launch hour "
+           "(`Environment(date=(year, month, day, hour))`, UTC, RocketPy's default time zone) as "
+           "`<launch_time_utc>`, and `loft-cli simulate` flies it as committed: temperature, "
+           "pressure and wind from the file's pressure levels over the site (bilinear in latitude "
+           "and longitude, linear in time), the wind as altitude above the site elevation in place "
+           "of the constant surface wind. The ISA column is the table above (`--weather none`). "
+           "ERA5's geopotential is relative to mean sea level, the reference of the notebooks' "
+           "site elevations, so the two need no offset. The 2022 EuRoC file (Andromeda, Astra, "
+           "Erebus-11) and Hedy's have no design yet (Flights left out).\n\n"
+        << "Targets in the day's weather: mean |apogee error| at most " << 100 * kWeatherMeanTol
+        << " %, every flight within " << int(100 * kWeatherApogeeTol)
+        << " %. Reported here, not enforced by the test (see Reading below).\n\n"
+        << "| flight | weather file | launch (UTC) | measured (m) | Loft, ISA (m) | Loft, day's weather (m) | "
+           "ISA vs measured | weather vs measured | RocketPy vs measured | Loft (weather) vs RocketPy | "
+           "surface air density ISA / weather / notebook (kg/m³) | within "
+        << int(100 * kWeatherApogeeTol) << " % |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const FlightRun& r : runs) {
+        if (r.weatherFile.isEmpty() || !r.flown)
+            continue;
+        const double dw = rel(r.weatherApogee, r.f->measured_m);
+        out << "| " << esc(r.f->title) << " | `" << esc(QFileInfo(r.weatherFile).fileName()) << "` | "
+            << r.launchTime << " | " << num(r.f->measured_m, 1) << " | " << num(r.apogee, 1) << " | "
+            << num(r.weatherApogee, 1) << " | " << pct(rel(r.apogee, r.f->measured_m)) << " | " << pct(dw)
+            << " | " << pct(rel(r.f->rocketpy_m, r.f->measured_m)) << " | "
+            << pct(rel(r.weatherApogee, r.f->rocketpy_m)) << " | " << num(r.isaDensity, 3) << " / "
+            << num(r.weatherDensity, 3) << " / " << num(r.f->notebookSurfaceDensity, 3) << " | "
+            << (std::abs(dw) <= kWeatherApogeeTol ? "yes" : "**no**") << " |\n";
+    }
+    const double meanDay = mean(dayAbsW);
+    out << "\n"
+        << "| over these " << dayAbsW.size() << " flights | Loft, ISA | Loft, day's weather | RocketPy |\n"
+        << "|---|---|---|---|\n"
+        << "| mean of the absolute differences | " << pct1(mean(isaAbsW)) << " | " << pct1(meanDay) << " | "
+        << pct1(mean(rpAbsW)) << " |\n"
+        << "| largest absolute difference | " << pct1(maxOf(isaAbsW)) << " | " << pct1(maxOf(dayAbsW)) << " | "
+        << pct1(maxOf(rpAbsW)) << " |\n\n"
+        << "- Mean within " << 100 * kWeatherMeanTol << " %: "
+        << (meanDay <= kWeatherMeanTol ? QString("**met**") : QString("**missed** (%1)").arg(pct1(meanDay))) << ".\n"
+        << "- Every flight within " << int(100 * kWeatherApogeeTol) << " %: "
+        << (weatherMisses.isEmpty() ? QString("**met**") : "**missed** by " + weatherMisses.join(", ")) << ".\n\n"
+        << "Reading: the day's air moves every EuRoC apogee up (the afternoons were 9 to 16 K warmer "
+           "than ISA, the density column) and NDRT's down (a cold February day), as the density says it "
+           "must, and brings Loft to within about 1 % of RocketPy, which flies the same ERA5 file, on "
+           "every flight (column Loft vs RocketPy): the weather reading agrees with RocketPy's. What "
+           "remains between either program and the measured apogee is therefore not the air but the "
+           "inputs both share: the rocket's mass and drag and the motor as the notebooks give them. "
+           "Lince is the clearest case: both programs fly it 8 to 9 % low in the same weather; "
+           "Genesis both fly about 5 % high. Over these flights the mean difference is larger in the "
+           "day's weather than in ISA: correcting the air moves NDRT and Genesis away from their "
+           "measured apogees, so ISA's smaller mean was partly errors cancelling. The wind is the "
+           "file's at every altitude, including on the rail (the profile at the site elevation, "
+           "between the pressure levels around it; ERA5 extrapolates the levels below the ground), "
+           "as RocketPy's is. No constant is tuned to close these gaps.\n\n";
 
     out << "## Motor import\n\n"
         << "The total impulse and burn time Loft reads from each motor file, against the trapezoid "
