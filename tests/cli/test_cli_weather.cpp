@@ -2,7 +2,9 @@
 // default and given surface elevation, CSV, and the errors for a site or time outside the file.
 // The numbers themselves are tested against ncdump and RocketPy in tests/core/weather.
 #include "CliRun.h"
+#include <QFile>
 #include <QJsonArray>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <cmath>
@@ -15,6 +17,39 @@ const QString kBella = QString(LOFT_SHARED_DIR) + "/validation-inputs/weather/be
 const QStringList kSite{"--lat", "47.213476", "--lon", "9.003336", "--time", "2020-02-22T13:00:00Z"};
 const char* kRowKeys[] = {"altitude_m", "temperature_K", "pressure_Pa", "density_kgm3", "wind_speed_mps",
                           "wind_from_deg"};
+const QString kEuroc = QString(LOFT_SHARED_DIR) + "/validation-inputs/weather/euroc_2023_all_windows.nc";
+
+// The bundled L2 example moved to EuRoC's site (Ponte de Sor, 39.389 N 8.288 W, 160 m) in a
+// temporary folder; with `weather` the design holds the file and a launch time.
+QString eurocDesign(const QTemporaryDir& dir, const QString& name, bool weather)
+{
+    QFile in(QString(LOFT_RESOURCES_DIR) + "/examples/l2-dual-deploy.loft");
+    if (!in.open(QIODevice::ReadOnly))
+        qFatal("cannot read the L2 example");
+    QString text = QString::fromUtf8(in.readAll());
+    text.replace("<site_elevation>330</site_elevation>", "<site_elevation>160</site_elevation>");
+    text.replace("<latitude>40.8</latitude>", "<latitude>39.389</latitude>");
+    text.replace("<longitude>-87.1</longitude>", "<longitude>-8.288</longitude>");
+    if (weather)
+        text.replace("</conditions>", "<weather_file>" + kEuroc +
+                                          "</weather_file><launch_time_utc>2023-10-13T13:00:00Z</launch_time_utc>"
+                                          "</conditions>");
+    const QString path = dir.filePath(name);
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly))
+        qFatal("cannot write %s", qPrintable(path));
+    out.write(text.toUtf8());
+    return path;
+}
+
+double apogeeOf(const QStringList& args)
+{
+    const auto r = cli(QStringList{"simulate"} + args + QStringList{"--json"});
+    if (r.exitCode != 0)
+        qWarning() << r.err;
+    return parseObject(r.out)["apogee_m"].toDouble(NAN);
+}
+
 } // namespace
 
 class TestCliWeather : public QObject {
@@ -90,6 +125,58 @@ private slots:
         r = cli({"weather", kBella, "--lat", "47", "--lon", "9", "--time", "13:00"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("--time"));
+    }
+
+    // simulate --weather FILE --time T flies what a design holding that file and time flies;
+    // --weather none flies without it; another hour is another flight.
+    void simulateFliesTheDaysWeather()
+    {
+        QTemporaryDir dir;
+        const QString plain = eurocDesign(dir, "plain.loft", false), held = eurocDesign(dir, "held.loft", true);
+        const double flags = apogeeOf({plain, "--weather", kEuroc, "--time", "2023-10-13T13:00:00Z"});
+        QVERIFY(std::isfinite(flags));
+        QCOMPARE(apogeeOf({held}), flags);
+        QCOMPARE(apogeeOf({held, "--weather", "none"}), apogeeOf({plain}));
+        QVERIFY(apogeeOf({plain}) != flags);
+        QVERIFY(apogeeOf({held, "--time", "2023-10-13T08:00:00Z"}) != flags);
+        QVERIFY(cli({"simulate", "--help"}).out.contains("--weather FILE"));
+    }
+
+    void simulateWeatherErrorsNameTheField()
+    {
+        QTemporaryDir dir;
+        const QString held = eurocDesign(dir, "held.loft", true);
+        auto r = cli({"simulate", held, "--time", "2023-10-20T12:00:00Z"});  // the file ends on the 15th
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("held.loft") && r.err.contains("launch_time_utc") && r.err.contains("outside"), r.err);
+        r = cli({"simulate", held, "--time", "noon"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("--time"), r.err);
+        r = cli({"simulate", held, "--weather", dir.filePath("none.nc")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("weather_file") && r.err.contains("none.nc"), r.err);
+    }
+
+    // montecarlo --time-window: the launch time is an input of the runs, uniform in the window.
+    void monteCarloTimeWindow()
+    {
+        QTemporaryDir dir;
+        const QString held = eurocDesign(dir, "held.loft", true);
+        const auto r = cli({"montecarlo", held, "--runs", "4", "--seed", "3", "--threads", "1", "--json",
+                            "--time-window", "2023-10-13T09:00:00Z/2023-10-13T15:00:00Z"});
+        QCOMPARE(r.exitCode, 0);
+        bool found = false;
+        for (const QJsonValue& v : parseObject(r.out)["inputs"].toArray()) {
+            const QJsonObject in = v.toObject();
+            if (in["key"].toString() == "conditions/launch_time") {
+                found = true;
+                QCOMPARE(in["distribution"].toString(), QString("uniform"));
+            }
+        }
+        QVERIFY(found);
+        QCOMPARE(cli({"montecarlo", held, "--runs", "2", "--time-window", "2023-10-13T09:00:00Z"}).exitCode, 2);
+        QCOMPARE(cli({"montecarlo", eurocDesign(dir, "plain.loft", false), "--runs", "2", "--time-window",
+                      "2023-10-13T09:00:00Z/2023-10-13T15:00:00Z"}).exitCode, 2);
     }
 };
 
