@@ -236,17 +236,31 @@ std::string DesignDocument::tablePath(TablePath which) const
     case AtmosphereTable: return design_->conditions.atmosphereTable;
     case DragTablePowerOff: return design_->options.dragTablePowerOff;
     case DragTablePowerOn: return design_->options.dragTablePowerOn;
+    case WeatherFile: return design_->conditions.weatherFile;
     }
     return {};
 }
 
+double DesignDocument::launchTime() const
+{
+    return design_->conditions.launchTime_s;
+}
+
+void DesignDocument::setLaunchTime(double unixTime_s)
+{
+    Batch batch(this, ChangeConditions);
+    design_->conditions.launchTime_s = unixTime_s;
+}
+
 void DesignDocument::setTablePath(TablePath which, const std::string& path)
 {
-    Batch batch(this, which == AtmosphereTable ? unsigned(ChangeConditions) : unsigned(ChangeOptions));
+    const bool conditions = which == AtmosphereTable || which == WeatherFile;
+    Batch batch(this, conditions ? unsigned(ChangeConditions) : unsigned(ChangeOptions));
     switch (which) {
     case AtmosphereTable: design_->conditions.atmosphereTable = path; break;
     case DragTablePowerOff: design_->options.dragTablePowerOff = path; break;
     case DragTablePowerOn: design_->options.dragTablePowerOn = path; break;
+    case WeatherFile: design_->conditions.weatherFile = path; break;
     }
 }
 

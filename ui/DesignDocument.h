@@ -83,9 +83,13 @@ public:
     // absolute; empty = none): the CSV sounding of the launch conditions and the C_D(Mach) tables
     // of the DragTable drag model. Not checked here: a missing or bad file is reported by core
     // when a flight is set up.
-    enum TablePath { AtmosphereTable, DragTablePowerOff, DragTablePowerOn };
+    // WeatherFile: the day's weather (LaunchConditions::weatherFile), read with the launch time.
+    enum TablePath { AtmosphereTable, DragTablePowerOff, DragTablePowerOn, WeatherFile };
     std::string tablePath(TablePath which) const;
     void setTablePath(TablePath which, const std::string& path);
+    // The launch instant in UTC (unix seconds; NaN: none), which picks the weather file's profile.
+    double launchTime() const;
+    void setLaunchTime(double unixTime_s);
 
     // Groups several mutations into one changed() signal (a move is a take and an insert).
     class ChangeBatch {

@@ -8,6 +8,7 @@ QString SetTablePathCommand::tableName(DesignDocument::TablePath which)
     case DesignDocument::AtmosphereTable: return QObject::tr("atmosphere table");
     case DesignDocument::DragTablePowerOff: return QObject::tr("power-off drag table");
     case DesignDocument::DragTablePowerOn: return QObject::tr("power-on drag table");
+    case DesignDocument::WeatherFile: return QObject::tr("weather file");
     }
     return {};
 }

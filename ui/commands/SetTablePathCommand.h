@@ -1,6 +1,6 @@
 #pragma once
 // Sets the path of one data table of the design (atmosphere sounding, power-off or power-on
-// drag table; see DesignDocument::TablePath) as one undo step. Consecutive edits are separate
+// drag table, weather file; see DesignDocument::TablePath) as one undo step. Consecutive edits are separate
 // steps: a path is typed or browsed once, not dragged.
 #include "../DesignDocument.h"
 
@@ -15,7 +15,7 @@ public:
     void redo() override;
     void undo() override;
 
-    // "atmosphere table", "power-off drag table", "power-on drag table".
+    // "atmosphere table", "power-off drag table", "power-on drag table", "weather file".
     static QString tableName(DesignDocument::TablePath which);
 
 private:

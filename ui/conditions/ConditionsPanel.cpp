@@ -3,6 +3,7 @@
 #include "widgets/PageLayout.h"
 #include "editor/PropertyEditor.h"
 #include "conditions/TablePathsEditor.h"
+#include "conditions/WeatherProfileView.h"
 #include "conditions/WindLevelsTable.h"
 
 #include <QGroupBox>
@@ -35,6 +36,15 @@ ConditionsPanel::ConditionsPanel(DesignDocument* doc, QWidget* parent) : QWidget
     tables_ = new TablePathsEditor(doc, {DesignDocument::AtmosphereTable, DesignDocument::DragTablePowerOff,
                                          DesignDocument::DragTablePowerOn}, this);
     ll->addWidget(group(tr("Data tables"), tables_, left));
+    // The day's weather: the file, the launch time and the profile it gives.
+    auto* weather = new QWidget(left);
+    auto* wl = new QVBoxLayout(weather);
+    wl->setContentsMargins(0, 0, 0, 0);
+    weatherFile_ = new TablePathsEditor(doc, {DesignDocument::WeatherFile}, weather);
+    weatherView_ = new WeatherProfileView(doc, weather);
+    wl->addWidget(weatherFile_);
+    wl->addWidget(weatherView_);
+    ll->addWidget(group(tr("Weather of the day"), weather, left));
     ll->addStretch(1);
     auto* right = new QWidget(this);
     auto* rl = new QVBoxLayout(right);

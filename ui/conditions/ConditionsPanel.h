@@ -1,7 +1,7 @@
 #pragma once
 // Launch conditions and simulation options, saved with the design: two generic property forms
 // (LaunchConditions, SimulationOptions), the wind-levels table and the data-table paths
-// (atmosphere sounding, drag tables).
+// (atmosphere sounding, drag tables), and the day's weather (file, launch time, profile chart).
 #include "DesignDocument.h"
 
 #include <QWidget>
@@ -10,6 +10,7 @@ namespace loft::ui {
 
 class PropertyEditor;
 class TablePathsEditor;
+class WeatherProfileView;
 class WindLevelsTable;
 
 class ConditionsPanel : public QWidget {
@@ -20,12 +21,16 @@ public:
     PropertyEditor* optionsEditor() const { return options_; }
     WindLevelsTable* windLevels() const { return wind_; }
     TablePathsEditor* tablePaths() const { return tables_; }
+    TablePathsEditor* weatherFile() const { return weatherFile_; }
+    WeatherProfileView* weather() const { return weatherView_; }
 
 private:
     PropertyEditor* conditions_;
     PropertyEditor* options_;
     WindLevelsTable* wind_;
     TablePathsEditor* tables_;
+    TablePathsEditor* weatherFile_;
+    WeatherProfileView* weatherView_;
 };
 
 } // namespace loft::ui

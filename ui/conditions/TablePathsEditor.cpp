@@ -3,6 +3,8 @@
 #include "commands/SetTablePathCommand.h"
 #include "aero/DragTable.h"
 #include "atmosphere/SoundingTable.h"
+#include "util/UtcTime.h"
+#include "weather/WeatherProfile.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -22,6 +24,7 @@ QString label(DesignDocument::TablePath which)
     case DesignDocument::AtmosphereTable: return QObject::tr("Atmosphere table");
     case DesignDocument::DragTablePowerOff: return QObject::tr("Drag table (power off)");
     case DesignDocument::DragTablePowerOn: return QObject::tr("Drag table (power on)");
+    case DesignDocument::WeatherFile: return QObject::tr("Weather file");
     }
     return {};
 }
@@ -35,8 +38,32 @@ QString help(DesignDocument::TablePath which)
         return QObject::tr("C_D(Mach) CSV used by the drag-table drag model");
     case DesignDocument::DragTablePowerOn:
         return QObject::tr("C_D(Mach) CSV while the motor burns (optional; empty = the power-off table)");
+    case DesignDocument::WeatherFile:
+        return QObject::tr("The day's weather: ERA5/GFS NetCDF, Wyoming sounding or sounding CSV; it replaces "
+                           "the atmosphere table, the site values and the wind");
     }
     return {};
+}
+// What a weather file covers: a model grid's times and latitude/longitude range, or a
+// sounding's levels.
+QString weatherFileSummary(const std::string& path, Warnings* warnings)
+{
+    if (detectWeatherSource(path) != WeatherSourceKind::ModelGrid) {
+        const SoundingData d = readWeatherProfile(path, NAN, NAN, NAN, warnings).levels;
+        return QObject::tr("Sounding, %1 levels, %2 to %3 m above sea level")
+            .arg(d.altitude_m.size())
+            .arg(d.altitude_m.front(), 0, 'f', 0)
+            .arg(d.altitude_m.back(), 0, 'f', 0);
+    }
+    const WeatherCoverage c = WeatherFile::open(path).coverage();
+    return QObject::tr("%1 times, %2 to %3; latitude %4 to %5, longitude %6 to %7")
+        .arg(c.times_s.size())
+        .arg(QString::fromStdString(formatUtcTime(c.times_s.front())),
+             QString::fromStdString(formatUtcTime(c.times_s.back())))
+        .arg(c.latitudeMin_deg)
+        .arg(c.latitudeMax_deg)
+        .arg(c.longitudeMin_deg)
+        .arg(c.longitudeMax_deg);
 }
 } // namespace
 
@@ -131,7 +158,9 @@ void TablePathsEditor::check(DesignDocument::TablePath which)
         text = (info.exists() ? tr("%1: not a file") : tr("%1: no such file")).arg(QDir::toNativeSeparators(path));
     } else {
         try {
-            if (which == DesignDocument::AtmosphereTable) {
+            if (which == DesignDocument::WeatherFile) {
+                text = weatherFileSummary(path.toStdString(), &warnings);
+            } else if (which == DesignDocument::AtmosphereTable) {
                 // What the flight reads (it needs temperature and pressure, two levels or more).
                 const SoundingTable table = SoundingTable::fromCsv(path.toStdString(), &warnings);
                 const std::vector<double>& z = table.altitude_m();
@@ -190,7 +219,9 @@ void TablePathsEditor::browse(DesignDocument::TablePath which)
     if (start.isEmpty() && !doc_->filePath().isEmpty())
         start = QFileInfo(doc_->filePath()).absolutePath();
     const QString file = QFileDialog::getOpenFileName(this, tr("Choose the %1").arg(SetTablePathCommand::tableName(which)),
-                                                      start, tr("CSV tables (*.csv);;All files (*)"));
+                                                      start, which == DesignDocument::WeatherFile
+                                                                 ? tr("Weather files (*.nc *.txt *.csv);;All files (*)")
+                                                                 : tr("CSV tables (*.csv);;All files (*)"));
     if (!file.isEmpty())
         push(which, pathToStore(*doc_, file));
 }

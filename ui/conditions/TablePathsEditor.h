@@ -1,13 +1,14 @@
 #pragma once
 // The data-table paths of a design (atmosphere sounding CSV, power-off and power-on C_D(Mach)
-// CSVs for the drag-table model): a line edit and a Browse... button each. A finished edit or a
+// CSVs for the drag-table model, the weather file): a line edit and a Browse... button each. A finished edit or a
 // chosen file pushes one SetTablePathCommand (nothing if the path is unchanged); an empty field
 // clears the table. Browsed files inside the design's folder are stored relative to it (the
 // design then still finds them when the folder moves), others absolute. The fields follow the
 // document (undo, redo, open).
 //
 // Under each field a status line says what the file holds (rows and range) or, in red, why it
-// cannot be used (missing, or the reader's message with file, line and field), and its first
+// cannot be used (missing, or the reader's message with file, line and field; a weather file:
+// the times and the latitude/longitude range it covers), and its first
 // warning in orange. A path is stored even when the file is bad: the flight setup reports it
 // again, and the user may be about to create the file. The file is read again only when its
 // path, size or modification time changed.
@@ -55,10 +56,10 @@ private:
     };
 
     DesignDocument* doc_;
-    std::array<QLineEdit*, 3> edits_{};
-    std::array<QPushButton*, 3> browse_{};
-    std::array<QLabel*, 3> status_{};
-    std::array<Checked, 3> checked_{};
+    std::array<QLineEdit*, 4> edits_{};
+    std::array<QPushButton*, 4> browse_{};
+    std::array<QLabel*, 4> status_{};
+    std::array<Checked, 4> checked_{};
 };
 
 } // namespace loft::ui
