@@ -125,7 +125,10 @@ DispersionPlan::DispersionPlan(const Design& nominal)
     const LaunchConditions& lc = nominal.conditions;
     const PropertySet& cp = lc.props;
     const bool levels = !lc.windLevels.empty();
-    const bool table = !lc.atmosphereTable.empty();
+    // A weather file gives the air and the wind (it wins over the table, the site values and the
+    // design's wind): those inputs would change nothing and are not drawn.
+    const bool weather = !lc.weatherFile.empty();
+    const bool table = !lc.atmosphereTable.empty() || weather;
     const bool turbulent = lc.get(LaunchConditions::Turbulence) > 0 || cp.sigma(LaunchConditions::Turbulence) > 0;
     const bool newTurbulence = defaults && ds.get(DispersionSettings::TurbulenceRealisation) != 0.0 && turbulent;
     if (!table) {
@@ -170,11 +173,15 @@ DispersionPlan::DispersionPlan(const Design& nominal)
             drawDirection(info, e, Target::RailAzimuth);
             break;
         case LaunchConditions::WindSpeed:
+            if (weather)
+                continue;
             drawSigned(info, e, s, levels ? Target::WindSpeedOffset : Target::WindSpeedSigned);
             if (levels)
                 asLevelOffset(info, "conditions/wind_speed_offset", "Wind speed offset");
             break;
         case LaunchConditions::WindFrom:
+            if (weather)
+                continue;
             drawDirection(info, e, levels ? Target::WindFromOffset : Target::WindFrom);
             if (levels)
                 asLevelOffset(info, "conditions/wind_direction_offset", "Wind direction offset");

@@ -34,6 +34,8 @@
 // With wind levels (LaunchConditions::windLevels) the wind inputs are offsets of mean 0,
 // "conditions/wind_speed_offset" and "conditions/wind_direction_offset", added to every level.
 // With an atmosphere table, site temperature and pressure are not dispersed (the table rules).
+// With a weather file neither they nor the wind speed and direction are (the file gives the air
+// and the wind; its launch window, 3. above, is how the day's weather varies).
 // Site temperature or pressure dispersed without UseSiteAtmosphere: the mean is the standard
 // atmosphere at the site elevation and the run flies with UseSiteAtmosphere set.
 //

@@ -44,10 +44,11 @@ ConditionsPanel::ConditionsPanel(DesignDocument* doc, QWidget* parent) : QWidget
     weatherView_ = new WeatherProfileView(doc, weather);
     wl->addWidget(weatherFile_);
     wl->addWidget(weatherView_);
-    ll->addWidget(group(tr("Weather of the day"), weather, left));
     ll->addStretch(1);
     auto* right = new QWidget(this);
     auto* rl = new QVBoxLayout(right);
+    weather->setParent(right);
+    rl->addWidget(group(tr("Weather of the day"), weather, right), 2);
     rl->addWidget(group(tr("Wind levels"), wind_, right), 1);
     rl->addWidget(group(tr("Simulation options"), options_, right));
 

@@ -42,7 +42,7 @@ WeatherProfileView::WeatherProfileView(DesignDocument* doc, QWidget* parent) : Q
     warning_->hide();
     view_ = new QChartView(this);
     view_->setRenderHint(QPainter::Antialiasing);
-    view_->setMinimumHeight(260);
+    view_->setMinimumHeight(320);
     view_->hide();
     auto* l = new QVBoxLayout(this);
     l->setContentsMargins(0, 0, 0, 0);
@@ -136,7 +136,7 @@ void WeatherProfileView::refresh()
     }
     chart->addSeries(temperature);
     chart->addSeries(wind);
-    QValueAxis* y = makeValueAxis(tr("Altitude above sea level (m)"), std::min(zLo, elevation), zHi);
+    QValueAxis* y = makeValueAxis(tr("Altitude MSL (m)"), std::min(zLo, elevation), zHi);
     QValueAxis* xt = makeValueAxis(tr("Temperature (K)"), tLo < tHi ? tLo : 200, tLo < tHi ? tHi : 300);
     QValueAxis* xw = makeValueAxis(tr("Wind speed (m/s)"), 0, wHi);
     chart->addAxis(y, Qt::AlignLeft);

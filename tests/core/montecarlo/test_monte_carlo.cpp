@@ -361,7 +361,14 @@ private slots:
     // gives the same bytes, and a shard of the runs is the same runs.
     void launchWindowFliesEachRunsHour()
     {
-        const Design d = inLaunchWindow();
+        Design d = inLaunchWindow();
+        // The default dispersions of wind and site air would change nothing in a weather file's
+        // flight: they are not drawn (the launch time is, and the rest of the defaults).
+        d.dispersion.props.set(DispersionSettings::Enabled, 1);
+        for (const InputInfo& in : DispersionPlan(d).inputs())
+            QVERIFY2(in.key.find("wind") == std::string::npos && in.key.find("site_") == std::string::npos,
+                     in.key.c_str());
+        d.dispersion.props.set(DispersionSettings::Enabled, 0);
         const DispersionPlan plan(d);
         QCOMPARE(plan.inputs().size(), size_t(1));
         QCOMPARE(QString::fromStdString(plan.inputs()[0].key), QString("conditions/launch_time"));
