@@ -365,7 +365,9 @@ private slots:
         // The default dispersions of wind and site air would change nothing in a weather file's
         // flight: they are not drawn (the launch time is, and the rest of the defaults).
         d.dispersion.props.set(DispersionSettings::Enabled, 1);
-        for (const InputInfo& in : DispersionPlan(d).inputs())
+        const DispersionPlan withDefaults(d);
+        QVERIFY(withDefaults.inputs().size() > 1);
+        for (const InputInfo& in : withDefaults.inputs())
             QVERIFY2(in.key.find("wind") == std::string::npos && in.key.find("site_") == std::string::npos,
                      in.key.c_str());
         d.dispersion.props.set(DispersionSettings::Enabled, 0);
