@@ -56,6 +56,8 @@ loft_add_domain(files      DEPS loft_ork loft_io)
 # Weather model files (ERA5, GFS) are NetCDF, read with Debian's libnetcdf (pkg-config netcdf).
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 loft_add_domain(weather    DEPS loft_atmosphere PkgConfig::NETCDF)
+# Measured flights: altimeter and GPS logs (CSV) read into SI samples from liftoff.
+loft_add_domain(flightlog  DEPS loft_util)
 
 get_property(domain_table GLOBAL PROPERTY LOFT_DOMAIN_TABLE)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/domain-table.txt"

@@ -1,6 +1,10 @@
 #include "util/CsvFields.h"
 
+#include "util/InputError.h"
+
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 namespace loft {
 
@@ -65,6 +69,41 @@ std::vector<std::string> splitCsvFields(std::string_view line)
     while (!fields.empty() && fields.back().empty())
         fields.pop_back();
     return fields;
+}
+
+std::string readCsvText(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw InputError({path, 0, ""}, "cannot open the file");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    std::string text = buffer.str();
+    if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF')))
+        throw InputError({path, 1, ""}, "the file is UTF-16; save it as UTF-8 or plain text");
+    if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        text.erase(0, 3);
+    return text;
+}
+
+std::vector<std::string> splitCsvLines(const std::string& text)
+{
+    std::vector<std::string> lines;
+    std::string current;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '\r' || c == '\n') {
+            lines.push_back(current);
+            current.clear();
+            if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n')
+                ++i;
+        } else {
+            current += c;
+        }
+    }
+    if (!current.empty())
+        lines.push_back(current);
+    return lines;
 }
 
 } // namespace loft

@@ -16,4 +16,10 @@ namespace loft {
 
 std::vector<std::string> splitCsvFields(std::string_view line);
 
+// The whole text of a CSV file as UTF-8 without its byte-order mark. Throws InputError naming
+// the file if it cannot be opened or is UTF-16 (line 1).
+std::string readCsvText(const std::string& path);
+// The text split into lines at \n, \r\n or a lone \r; line i of the file is element i - 1.
+std::vector<std::string> splitCsvLines(const std::string& text);
+
 } // namespace loft

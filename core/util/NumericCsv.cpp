@@ -5,8 +5,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace loft {
 
@@ -52,27 +50,6 @@ std::string normaliseName(const std::string& s)
     return out;
 }
 
-// Splits the whole text into lines, accepting \n, \r\n and lone \r line ends.
-std::vector<std::string> splitLines(const std::string& text)
-{
-    std::vector<std::string> lines;
-    std::string current;
-    for (size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (c == '\r' || c == '\n') {
-            lines.push_back(current);
-            current.clear();
-            if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n')
-                ++i;
-        } else {
-            current += c;
-        }
-    }
-    if (!current.empty())
-        lines.push_back(current);
-    return lines;
-}
-
 } // namespace
 
 std::string NumericCsv::fieldName(size_t index) const
@@ -100,19 +77,8 @@ NumericCsv NumericCsv::read(const std::string& path, CsvHeader headerPolicy,
     csv.path_ = path;
     csv.defaultNames_ = defaultNames;
 
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError({path, 0, ""}, "cannot open the file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    std::string text = buffer.str();
-
-    if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF')))
-        throw InputError({path, 1, ""}, "the file is UTF-16; save it as UTF-8 or plain text");
-    if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0)
-        text.erase(0, 3);
-
-    const std::vector<std::string> lines = splitLines(text);
+    const std::string text = readCsvText(path);
+    const std::vector<std::string> lines = splitCsvLines(text);
     bool sawContent = false;
     for (size_t i = 0; i < lines.size(); ++i) {
         const int lineNo = static_cast<int>(i) + 1;
