@@ -58,6 +58,8 @@ pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 loft_add_domain(weather    DEPS loft_atmosphere PkgConfig::NETCDF)
 # Measured flights: altimeter and GPS logs (CSV) read into SI samples from liftoff.
 loft_add_domain(flightlog  DEPS loft_util)
+# A simulated flight beside a measured one, and the fit of a design's factors to a log.
+loft_add_domain(calibration DEPS loft_flightlog loft_sim Eigen3::Eigen)
 
 get_property(domain_table GLOBAL PROPERTY LOFT_DOMAIN_TABLE)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/domain-table.txt"
@@ -65,7 +67,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/domain-table.txt"
 set(LOFT_DOMAIN_TABLE "${CMAKE_CURRENT_BINARY_DIR}/domain-table.txt" PARENT_SCOPE)
 
 add_library(loft_core INTERFACE)
-target_link_libraries(loft_core INTERFACE loft_files loft_ork loft_report loft_montecarlo loft_io loft_sim loft_weather)
+target_link_libraries(loft_core INTERFACE loft_files loft_ork loft_report loft_montecarlo loft_io loft_sim loft_weather loft_calibration)
 # LOFT_VERSION: the project's version (top-level project()), the one home of that fact for
 # loft-cli --version, loft --version and Help > About.
 target_compile_definitions(loft_core INTERFACE

@@ -51,10 +51,12 @@ void setChecked(PropertySet& props, int index, double value, const std::string& 
 }
 } // namespace
 
-Design loadDesignWithOverrides(const Args& args, std::ostream& err)
+Design loadDesignWithOverrides(const Args& args, std::ostream& err, size_t filesAfterDesign)
 {
-    if (args.positional().size() != 1)
-        throw UsageError("expected exactly one DESIGN file");
+    if (args.positional().size() != 1 + filesAfterDesign)
+        throw UsageError(filesAfterDesign == 0 ? "expected exactly one DESIGN file"
+                                               : "expected DESIGN and " + std::to_string(filesAfterDesign)
+                                                     + " more file(s)");
     const std::string path = args.positional()[0];
     Warnings warnings;
     Design d = openDesign(path, &warnings, args.value("sim").value_or(""));

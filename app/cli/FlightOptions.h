@@ -18,9 +18,10 @@ const std::set<std::string>& flightValueOptions();
 // Help text lines for those options.
 const std::string& flightOptionsHelp();
 
-// Opens the design named by the first positional argument and applies the overrides.
+// Opens the design named by the first positional argument and applies the overrides; exactly
+// `filesAfterDesign` more positional arguments must follow it (compare's LOG).
 // Warnings go to `err`. Throws UsageError / InputError.
-Design loadDesignWithOverrides(const Args& args, std::ostream& err);
+Design loadDesignWithOverrides(const Args& args, std::ostream& err, size_t filesAfterDesign = 0);
 
 // makeFlightSetup(design) with its warnings written to `err`, one "warning: ..." line each.
 FlightSetup makeFlightSetupReporting(const Design& design, std::ostream& err);
