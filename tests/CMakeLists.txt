@@ -29,9 +29,10 @@ endfunction()
 
 # What a domain's tests need beyond the domain: reading their designs from .loft files (io),
 # flying them (sim), and the samples CSV whose bytes show a Monte Carlo run independent of its
-# thread count (report).
+# thread count (report); calibration's read their designs (io).
 set(test_extras_montecarlo loft_io loft_report)
 set(test_extras_files loft_sim)
+set(test_extras_calibration loft_io)
 
 file(GLOB core_domains LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/core/*")
 foreach(dir ${core_domains})
