@@ -180,8 +180,8 @@ CalibrationResult calibrateToLog(const Design& design, const FlightLog& log, Cal
     if (!out.converged)
         out.notes.push_back("the fit stopped after " + std::to_string(kMaxIterations) + " iterations");
     if (n == 2)
-        out.notes.push_back("C_D and thrust scales trade against each other in the altitude alone; their "
-                            "intervals are wide together");
+        out.notes.push_back("C_D and thrust scales trade against each other in the altitude alone: a joint "
+                            "fit can absorb model errors into an implausible pair; compare each fitted alone");
     return out;
 }
 
