@@ -153,6 +153,7 @@ void MainWindow::buildMenus()
     file->addSeparator();
     file->addAction(tr("&Import thrust curve\u2026"), this, [this] { importThrustCurve(); })
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+    file->addAction(tr("Import flight &log\u2026"), this, [this] { importFlightLog(); });
     QMenu* exp = file->addMenu(tr("&Export"));
     exp->addAction(tr("Flight &time series (CSV)\u2026"), this, &MainWindow::exportTimeSeries);
     exp->addAction(tr("&Monte Carlo samples (CSV)\u2026"), this, &MainWindow::exportMonteCarloSamples);
@@ -394,6 +395,23 @@ void MainWindow::importThrustCurve(const QString& path)
     if (!path.isEmpty())
         dialog.loadFile(path);
     dialog.exec();
+}
+
+bool MainWindow::importFlightLog(const QString& path)
+{
+    const QString p = path.isEmpty() ? QFileDialog::getOpenFileName(this, tr("Import flight log"), QString(),
+                                                                    tr("Flight logs (*.csv *.txt);;All files (*)"))
+                                     : path;
+    if (p.isEmpty())
+        return false;
+    try {
+        flight_->importFlightLog(p.toStdString());
+    } catch (const InputError& e) {
+        reportError(tr("Import flight log"), QString::fromStdString(e.what()));
+        return false;
+    }
+    showTab(FlightTab);
+    return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* e)

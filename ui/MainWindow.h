@@ -53,6 +53,9 @@ public:
     void newDesign();
     // Opens the thrust-curve import dialog (modal), preloaded with `path` if given.
     void importThrustCurve(const QString& path = {});
+    // Reads a flight log (asks for it when `path` is empty) onto the Flight page; false and an
+    // error reported when it cannot be read.
+    bool importFlightLog(const QString& path = {});
 
     // What to do with unsaved changes; the default asks with a message box. Tests replace it.
     using UnsavedChangesHandler = std::function<QMessageBox::StandardButton()>;

@@ -7,7 +7,7 @@
 # exits 1. A summary (executions, coverage, corpus size) is written to build-fuzz/fuzz-summary.txt.
 #
 # Usage: tests/fuzz/run.sh [SECONDS] [TARGET...]      (targets: eng rse thrust_csv drag_table
-#        sounding wind_csv loft ork weather; default all)
+#        sounding wind_csv loft ork weather flight_log; default all)
 # Environment: LOFT_FUZZ_JOBS=N runs N targets at a time (default 1).
 set -euo pipefail
 seconds=${1:-60}
@@ -15,7 +15,7 @@ shift || true
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build="$root/build-fuzz"
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(eng rse thrust_csv drag_table sounding wind_csv loft ork weather)
+[ ${#targets[@]} -eq 0 ] && targets=(eng rse thrust_csv drag_table sounding wind_csv loft ork weather flight_log)
 jobs=${LOFT_FUZZ_JOBS:-1}
 
 CXX=${CXX:-clang++-14} CC=${CC:-clang-14} cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \

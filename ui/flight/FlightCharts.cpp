@@ -1,5 +1,7 @@
 #include "flight/FlightCharts.h"
 
+#include "calibration/FlightComparison.h"
+
 #include "charts/ChartAxes.h"
 #include "charts/EqualAspectChartView.h"
 #include "charts/ExplorableChartView.h"
@@ -211,6 +213,18 @@ void FlightCharts::setResult(const FlightResult* result, const FlightTimeSeries*
     rebuild();
 }
 
+void FlightCharts::setMeasured(const FlightLog* log, double timeOffset_s)
+{
+    measured_.reset();
+    measuredVelocity_mps_.clear();
+    if (log && log->hasAltitude()) {
+        measured_ = *log;
+        measuredVelocity_mps_ = measuredVerticalVelocity(*log);
+    }
+    measuredOffset_s_ = timeOffset_s;
+    rebuild();
+}
+
 QChartView* FlightCharts::currentView() const
 {
     const int i = tabs_->currentIndex();
@@ -324,6 +338,35 @@ void FlightCharts::buildProfile()
     auto* xAxis = addAxis(chart.chart(), Qt::AlignBottom, axisTitle(cols[static_cast<size_t>(t)]), time.lo, time.hi);
     auto* yLeft = addAxis(chart.chart(), Qt::AlignLeft, axisTitle(cols[static_cast<size_t>(alt)]), left.lo, left.hi);
     attach(altitude, xAxis, yLeft);
+    QLineSeries* measuredVelocity = nullptr;
+    if (measured_) {
+        // The log over the flight, dashed in the curves' colours, in the same display units.
+        auto* measuredAltitude = new QLineSeries;
+        measuredAltitude->setName(tr("Measured altitude"));
+        measuredVelocity = new QLineSeries;
+        measuredVelocity->setName(tr("Measured vertical velocity"));
+        const DisplayUnit ut = columnUnit(cols[static_cast<size_t>(t)]);
+        const DisplayUnit uz = columnUnit(cols[static_cast<size_t>(alt)]);
+        const DisplayUnit uv = vz >= 0 ? columnUnit(cols[static_cast<size_t>(vz)]) : uz;
+        QList<QPointF> pz, pv;
+        for (size_t i = 0; i < measured_->time_s.size(); ++i) {
+            const double x = ut.toDisplay(measured_->time_s[i] + measuredOffset_s_);
+            pz.append(QPointF(x, uz.toDisplay(measured_->altitude_m[i])));
+            pv.append(QPointF(x, uv.toDisplay(measuredVelocity_mps_[i])));
+        }
+        measuredAltitude->replace(decimate(pz, FlightCharts::kMaxPoints));
+        measuredVelocity->replace(decimate(pv, FlightCharts::kMaxPoints));
+        measuredAltitude->setPen(QPen(QColor(25, 90, 170), 1.6, Qt::DashLine));
+        measuredVelocity->setPen(QPen(QColor(40, 150, 70), 1.3, Qt::DashLine));
+        chart->addSeries(measuredAltitude);
+        attach(measuredAltitude, xAxis, yLeft);
+        chart->addSeries(measuredVelocity);
+        left.add(measuredAltitude);
+        yLeft->setRange(left.lo, left.hi);
+        time.add(measured_->time_s.back() + measuredOffset_s_);
+        xAxis->setRange(time.lo, time.hi);
+        right.add(measuredVelocity);
+    }
     if (velocity || accel) {
         const DisplayUnit sp = UnitSystem::instance().unit(Quantity::Speed);
         auto* yRight = addAxis(chart.chart(), Qt::AlignRight,
@@ -331,7 +374,7 @@ void FlightCharts::buildProfile()
                                right.lo, right.hi);
         // One grid is enough: the left axis draws it.
         yRight->setGridLineVisible(false);
-        for (QLineSeries* s : {velocity, accel})
+        for (QLineSeries* s : {velocity, accel, measuredVelocity})
             if (s)
                 attach(s, xAxis, yRight);
     }

@@ -10,7 +10,10 @@
 // hover readout of the values (ExplorableChartView). Values are shown in the current display units. Charts are built when first shown (the
 // current tab at once, the others when their tab is opened), so a new result costs the UI
 // thread one chart, not four.
+#include "flightlog/FlightLog.h"
 #include "sim/FlightResult.h"
+
+#include <optional>
 
 #include <QWidget>
 
@@ -33,6 +36,10 @@ public:
     // nullptr clears. The events and landing point are copied, and the rows of `plotSeries`
     // when given (a thinned series, SeriesThinning.h), else those of result->series.
     void setResult(const FlightResult* result, const FlightTimeSeries* plotSeries = nullptr);
+    // A measured flight drawn over the profile ("Measured altitude", "Measured vertical
+    // velocity"), its time shifted by `timeOffset_s` (the simulated liftoff, so both lift off
+    // together); nullptr removes it. The log is copied.
+    void setMeasured(const FlightLog* log, double timeOffset_s = 0.0);
 
     QChartView* view(Chart c) const { return views_[c]; }
     QChartView* currentView() const;
@@ -59,6 +66,9 @@ private:
     FlightResult result_;  // without its series: the plotted rows are in series_
     FlightTimeSeries series_;
     bool hasResult_ = false;
+    std::optional<FlightLog> measured_;
+    std::vector<double> measuredVelocity_mps_;
+    double measuredOffset_s_ = 0;
     QTabWidget* tabs_;
     QChartView* views_[ChartCount];
     QComboBox* customX_;

@@ -1,6 +1,8 @@
 #include "flight/FlightPage.h"
 
+#include "calibration/FlightComparison.h"
 #include "flight/FlightCharts.h"
+#include "flight/FlightLogPanel.h"
 #include "flight/FlightSummaryView.h"
 #include "widgets/PageLayout.h"
 #include "widgets/WarningsList.h"
@@ -49,6 +51,8 @@ FlightPage::FlightPage(DesignDocument* doc, QWidget* parent)
     auto* bl = new QVBoxLayout(box);
     bl->addWidget(scrollArea(summary_, box));
     ll->addWidget(box, 1);
+    log_ = new FlightLogPanel(doc, left);
+    ll->addWidget(log_);
 
     layOutControlsAndResults(this, left, charts_, 360);
 
@@ -116,6 +120,24 @@ void FlightPage::onFinished(const SimulationOutcome& out)
     const Motor* motor = doc_->motor();
     summary_->setResult(&out.result, out.elapsed_s, motor ? motor->delays_s : std::vector<double>{});
     charts_->setResult(&out.result, &out.plotSeries);
+    showMeasured();
+}
+
+void FlightPage::importFlightLog(const std::string& path)
+{
+    log_->load(path);
+    showMeasured();
+}
+
+void FlightPage::showMeasured()
+{
+    if (!log_->hasLog())
+        return;
+    const SimulationOutcome& out = runner_->last();
+    const bool flown = out.ran && out.result.ok() && out.result.series.rows.size() >= 2;
+    log_->setResult(flown ? &out.result : nullptr);
+    // Both lift off together: the log's t = 0 at the simulated liftoff.
+    charts_->setMeasured(log_->log(), flown ? simulatedTrack(out.result).liftoffTime_s : 0.0);
 }
 
 } // namespace loft::ui

@@ -1,5 +1,6 @@
 #pragma once
-// The "Flight" tab: Run / Cancel, the run's progress, the summary and the flight charts.
+// The "Flight" tab: Run / Cancel, the run's progress, the summary and the flight charts, and an
+// imported flight log over them (FlightLogPanel).
 // The simulation runs on a snapshot in a worker (SimulationRunner); edits made meanwhile do not
 // affect it, and a note says when the shown result predates the latest edit.
 #include "DesignDocument.h"
@@ -15,6 +16,7 @@ class QVBoxLayout;
 namespace loft::ui {
 
 class FlightCharts;
+class FlightLogPanel;
 class FlightSummaryView;
 class LiveFlight;
 class WarningsList;
@@ -33,9 +35,14 @@ public:
     WarningsList* warningsList() const { return warnings_; }
     bool run();
     void cancel();
+    // Reads a flight log and overlays it on the charts with the differences table; throws
+    // InputError (the caller shows it).
+    void importFlightLog(const std::string& path);
+    FlightLogPanel* flightLog() const { return log_; }
 
 private:
     void onFinished(const SimulationOutcome& out);
+    void showMeasured();
 
     DesignDocument* doc_;
     SimulationRunner* runner_;
@@ -48,6 +55,7 @@ private:
     WarningsList* warnings_ = nullptr;
     FlightSummaryView* summary_;
     FlightCharts* charts_;
+    FlightLogPanel* log_;
 };
 
 } // namespace loft::ui
