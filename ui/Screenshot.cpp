@@ -76,6 +76,11 @@ int takeScreenshot(MainWindow& w, const ScreenshotRequest& r)
             std::cerr << "loft: simulation failed: " << o.error.toStdString() << "\n";
         tab = MainWindow::FlightTab;
     }
+    if (!r.flightLog.isEmpty()) {
+        if (!w.importFlightLog(r.flightLog))
+            return 2;
+        tab = MainWindow::FlightTab;
+    }
     if (r.monteCarloRuns > 0) {
         // The run count shown in the settings is the one run ("200 runs" beside "Runs 200"),
         // without marking the design modified.

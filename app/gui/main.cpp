@@ -1,7 +1,7 @@
 // loft: the Loft desktop app.
 //   loft [DESIGN]                          open a design (.loft, .ork)
 //   loft --screenshot FILE [DESIGN] [--simulate] [--montecarlo N] [--tab T] [--select PART]
-//        [--size WxH] [--import-motor MOTORFILE]
+//        [--size WxH] [--import-motor MOTORFILE] [--flight-log LOG]
 //                                          render the window to FILE and exit (works with
 //                                          QT_QPA_PLATFORM=offscreen; see ui/Screenshot.h)
 //   loft --help | --version                print and exit, with or without a display
@@ -30,6 +30,8 @@ struct CommandLine {
                                          "With --screenshot: render the thrust-curve import dialog with FILE "
                                          "(.eng, .rse or CSV) loaded instead of the window.",
                                          "FILE"};
+    const QCommandLineOption flightLog{"flight-log",
+                                       "With --screenshot: import the flight log LOG (CSV) onto the Flight page.", "LOG"};
 
     CommandLine()
     {
@@ -39,7 +41,7 @@ struct CommandLine {
         parser.addHelpOption();
         parser.addVersionOption();
         parser.addPositionalArgument("design", "Design file to open (.loft or .ork).", "[DESIGN]");
-        parser.addOptions({shot, simulate, monteCarlo, tab, select, size, importMotor});
+        parser.addOptions({shot, simulate, monteCarlo, tab, select, size, importMotor, flightLog});
     }
 };
 
@@ -94,6 +96,7 @@ int main(int argc, char** argv)
         r.tab = cl.parser.value(cl.tab);
         r.select = cl.parser.value(cl.select);
         r.importMotor = cl.parser.value(cl.importMotor);
+        r.flightLog = cl.parser.value(cl.flightLog);
         if (cl.parser.isSet(cl.monteCarlo)) {
             bool ok = false;
             r.monteCarloRuns = cl.parser.value(cl.monteCarlo).toLong(&ok);
