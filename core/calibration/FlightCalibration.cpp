@@ -37,9 +37,9 @@ struct Problem {
     }
 };
 
-// Residual vectors of two flights may differ in length when one ends before the log's apogee
-// (a fit far off): the shorter is padded with the longer's measured-altitude-sized residual,
-// the log's altitude itself, which is what a flight that never got there misses by.
+// Residual vectors of two flights differ in length when one lands before the log's apogee time
+// (a trial far off): the missing residuals are minus the log's altitude, what a flight already on
+// the ground misses by, so that every trial is scored on the same samples.
 Eigen::VectorXd paddedTo(const Eigen::VectorXd& r, const FlightLog& log, Eigen::Index m)
 {
     if (r.size() >= m)

@@ -3,20 +3,21 @@
 // (docs/flight-logs.md lists the logs this was built on and what each needed).
 //
 // readFlightLog finds the columns from the header line, converts to SI, puts t = 0 at liftoff and
-// drops what came before, and lists every assumption it made in FlightLog::notes:
-// A column is recognised by a word of its name (words split at anything not a letter or digit):
-//  - time: a column whose first word is "time", "ts", "t" or "timestamp", with its unit in () or [] (s or ms;
-//    none: s). A time column whose unit is not a time ("time(not s)") is not the time. A time
-//    column named after another column ("Time-Axial Accel") is that column's own clock: both are
+// drops what came before, and lists every assumption it made in FlightLog::notes. A column is
+// recognised by a word of its name (words split at anything not a letter or digit), its unit
+// written in () or [] after the name:
+//  - time: a column whose first word is "time", "ts", "t" or "timestamp", in s or ms (none: s).
+//    A time column whose unit is not a time ("time(not s)") is not the time. A time column
+//    named after another column ("Time-Axial Accel") is that column's own clock: both are
 //    left out, since their samples do not line up with the altitude's.
-//  - altitude: "altitude", "alt", "z" or "height", unit m or ft (none: m); AGL or MSL
-//    from the name or unit. MSL is turned into AGL with FlightLogOptions::siteElevation_m, else
+//  - altitude: "altitude", "alt", "z" or "height", in m or ft (none: m); AGL or MSL from the
+//    name or unit. MSL is turned into AGL with FlightLogOptions::siteElevation_m, else
 //    with the pad level (below). Neither stated: AGL, unless the pad level is more than
 //    kPadOffsetLimit_m from 0, then MSL.
 //  - optional: vertical velocity ("velocity", "vel", "v", "speed": m/s, ft/s; none: the altitude's
-//    unit per second), acceleration ("accel", "acceleration": m/s^2 or g; none: m/s^2), latitude and longitude
-//    (degrees). A log with latitude/longitude and no altitude is a GNSS track: it keeps its own
-//    time zero (liftoff cannot be seen in it) and has no altitude.
+//    unit per second), acceleration (a word starting "accel": m/s^2 or g; none: m/s^2),
+//    latitude and longitude (degrees). A log with latitude and longitude and no altitude is a
+//    GNSS track: it keeps its own time zero (liftoff cannot be seen in it).
 //  - other columns (flags, event text, voltages) are not read.
 //  - rows: a row whose time is not after the previous row's is dropped, as is a sample whose
 //    altitude jumps from the previous kept sample faster than kMaxPlausibleSpeed_mps (a corrupt
