@@ -211,6 +211,48 @@ const FlightFacts kFacts[] = {
      "RocketPy's tests/fixtures/rockets/rocket_fixtures.py (prometheus_rocket), "
      "tests/fixtures/motor/generic_motor_fixtures.py (generic_motor_cesaroni_M1520) and "
      "tests/acceptance/test_prometheus_rocket.py (the Flight)"},
+    {"andromeda", "Andromeda, Aristotle Space and Aeronautics Team, EuRoC 2022 (team's M2020 curve)",
+     "andromeda_flight_sim.ipynb",
+     3443,     // notebook header: "Official recorded apogee: `3443 m`"
+     "notebook header", 3614.946,  // Flight printout: "Apogee Altitude: 3774.946 m (ASL) | 3614.946 m (AGL)"
+     20.9767,  // Andromeda = Rocket(radius=0.07535, mass=20.9767, ...)
+     0,        // ProM2020 = SolidMotor(..., dry_mass=0, ...)
+     // ProM2020 = SolidMotor(grain_number=1, grain_density=1468.9079097925262,
+     // grain_initial_inner_radius=0.01875, grain_outer_radius=0.0375, grain_initial_height=0.893,
+     // ...); ProM2020.info(): "Total Propellant Mass: 4.346 kg"
+     {1, 1468.9079097925262, 0.0375, 0.01875, 0.893},
+     1.166,    // env.info(): "Surface Air Density: 1.166 kg/m³" (ERA5, 298.89 K)
+     "ERA5 reanalysis weather of the day (299 K at the surface); the team's static-test curve "
+     "(thrust_curve.csv, 9867 N s, not Cesaroni's certified 8429 N s) as the notebook flies it",
+     ""},
+    {"astra", "Astra, Faraday Rocketry UPV, EuRoC 2022 (Cesaroni L1350)", "astra_flight_sim.ipynb",
+     3250,     // notebook header: "Official recorded apogee: `3250 m`"
+     "notebook header", 3043.066,  // Flight printout: "Apogee Altitude: 3203.066 m (ASL) | 3043.066 m (AGL)"
+     10.6462,  // Astra = Rocket(radius=0.047, mass=10.6462, ...)
+     0,        // Motor = SolidMotor(..., dry_mass=0, ...)
+     // Motor = SolidMotor(grain_number=1, grain_density=1256.7753406541794,
+     // grain_initial_inner_radius=0.01875, grain_outer_radius=0.0375, grain_initial_height=0.486,
+     // ...); Motor.info(): "Total Propellant Mass: 2.024 kg"
+     {1, 1256.7753406541794, 0.0375, 0.01875, 0.486},
+     1.165,    // env.info(): "Surface Air Density: 1.165 kg/m³" (ERA5, 298.96 K)
+     "ERA5 reanalysis weather of the day (299 K at the surface); the team's drag file stops at "
+     "Mach 0.89 and both hold its last C_D beyond",
+     ""},
+    {"erebus11", "Erebus-11, BME Suborbitals Rocket Team, EuRoC 2022 (Cesaroni Pro54 K, team's curve)",
+     "erebus_flight_sim.ipynb",
+     3020,     // notebook header: "Official recorded apogee: `3020 m`"
+     "notebook header", 2750.904,  // Flight printout: "Apogee Altitude: 2910.904 m (ASL) | 2750.904 m (AGL)"
+     5.82,     // EREBUS11 = Rocket(radius=0.04575, mass=5.82, ...)
+     0,        // ProK54 = SolidMotor(dry_mass=0, ...)
+     // ProK54 = SolidMotor(grain_number=1, grain_density=1196.6353410211093,
+     // grain_initial_inner_radius=0.0135, grain_outer_radius=0.027, grain_initial_height=0.572,
+     // ...); ProK54.info(): "Total Propellant Mass: 1.176 kg"
+     {1, 1196.6353410211093, 0.027, 0.0135, 0.572},
+     1.171,    // env.info(): "Surface Air Density: 1.171 kg/m³" (ERA5, 296.12 K)
+     "ERA5 reanalysis weather of the day (296 K at the surface); the team's drag file repeats "
+     "19 Mach values with different C_D (Loft averages each, RocketPy interpolates the rows as "
+     "given) and stops at Mach 0.88",
+     ""},
     {"defiance", "Defiance Mk IV, 2024 (hybrid motor, N2O)", "defiance_flight_sim.ipynb",
      9308.32,  // test_defiance_rocket.py: MEASURED_APOGEE_AGL = 9308.32
      "test_defiance_rocket.py", 9238.01,  // index.rst: "Defiance Mk.IV (2024)": (9238.01, 9308.32)
@@ -244,20 +286,11 @@ const LeftOut kLeftOut[] = {
      "cells lie in its 0.47 million characters past the part read here (header, Environment: "
      "elevation 130, custom_atmosphere with temperature=300 and wind_u 8 to 10 m/s), and RocketPy's "
      "tests hold no copy of them; no number is taken from anywhere else"},
-    {"Andromeda, Astra, Erebus-11, Hedy",
-     "their motor and drag files are in ../shared, but the notebooks' SolidMotor, Rocket, add_* and "
+    {"Hedy (EuRoC 2025)",
+     "its motor and drag files are in ../shared, but the notebook's SolidMotor, Rocket, add_* and "
      "Flight cells (motor masses and grain geometry, rocket mass, inertia, CG, outline, rail) are "
-     "still unread: the notebooks are 0.36 to 1.25 million characters, mostly embedded plots "
-     "(Andromeda's Environment cell alone carries plots from its 5th to past its 400th thousand "
-     "character), their code cells lie past the part a text search covers, and unlike Prometheus "
-     "and Defiance no RocketPy test or fixture repeats them; no number is taken from anywhere "
-     "else. Read so far, Andromeda (Aristotle Space and "
-     "Aeronautics Team, EuRoC 2022; not in index.rst): header \"Official recorded apogee: `3443 m`\", "
-     "\"Simulated apogee: `3614.95 m`\" (from the team's flight card), env.info() \"Launch Site "
-     "Surface Elevation: 160.0 m\", \"Surface Wind Speed: 1.55 m/s\", \"Surface Wind Direction: "
-     "309.52°\", \"Surface Wind Heading: 129.52°\", \"Surface Air Density: 1.166 kg/m³\"; Astra "
-     "(Faraday Rocketry UPV, EuRoC 2022): header \"Simulated apogee: `3043.07 m`\", \"Official "
-     "recorded apogee: `3250 m`\""},
+     "still unread: the notebook is mostly embedded plots and no RocketPy test or fixture repeats "
+     "its cells; no number is taken from anywhere else"},
 };
 
 struct FlightRun {
