@@ -272,6 +272,25 @@ const FlightFacts kFacts[] = {
      17,       // MassFlowRateBasedTank(initial_liquid_mass=17, ...): the N2O
      "RocketPy's tests/acceptance/test_defiance_rocket.py (the example's flight as RocketPy "
      "tests it)"},
+    {"halcyon", "Halcyon, Aerospace Team Graz, EuRoC 2023 (hybrid motor, N2O)", "halcyon_flight_sim.ipynb",
+     3450,     // notebook header: "Official recorded apogee: `3450 m`"
+     "notebook header", 3212.856,  // Flight printout: "Apogee Altitude: 3342.856 m (ASL) | 3212.856 m (AGL)"
+     14.613,   // HALCYON = Rocket(radius=152.4 / 2000, mass=14613 / 1000, ...)
+     10.67,    // HybridMotor(..., dry_mass=10670 / 1000, ...)
+     // HybridMotor(grain_number=1, grain_outer_radius=43 / 1000, grain_initial_inner_radius=
+     // 22.5 / 1000, grain_initial_height=310 / 1000, grain_density=920): the fuel;
+     // motor.info(): "Grain Mass: 1.203 kg"
+     {1, 920, 0.043, 0.0225, 0.31},
+     1.174,    // env.info(): "Surface Air Density: 1.174 kg/m³" (reanalysis, 296.79 K)
+     "reanalysis weather of the day (297 K at the surface); the N2O drains at its tank's own rate "
+     "(Loft's propellant-mass curve, halcyon_propellant_mass.csv) with the fuel taken to burn with "
+     "the thrust, and Loft holds the propellant's CG where it is loaded while RocketPy lowers the "
+     "liquid's as the tank drains; burn_time=5 cuts the team's curve, which runs to 9.81 s (Loft "
+     "cuts it too); the team's drag files stop at Mach 0.8 (the flight reaches 0.83) and both "
+     "hold their last C_D beyond",
+     "",
+     false,
+     4.2},     // MassFlowRateBasedTank(initial_liquid_mass=4.2, initial_gas_mass=0, ...): the N2O
 };
 
 // Flights left out, and why (printed in the document).
@@ -280,12 +299,6 @@ struct LeftOut {
     const char* why;
 };
 const LeftOut kLeftOut[] = {
-    {"Halcyon (Aerospace Team Graz, EuRoC 2023)",
-     "hybrid motor (HybridMotor with an N2O tank drained at its own rate), expressible as a "
-     "propellant-mass curve as Defiance's is, but the notebook's tank, flow, grain and Rocket "
-     "cells lie in its 0.47 million characters past the part read here (header, Environment: "
-     "elevation 130, custom_atmosphere with temperature=300 and wind_u 8 to 10 m/s), and RocketPy's "
-     "tests hold no copy of them; no number is taken from anywhere else"},
     {"Hedy (EuRoC 2025)",
      "its motor and drag files are in ../shared, but the notebook's SolidMotor, Rocket, add_* and "
      "Flight cells (motor masses and grain geometry, rocket mass, inertia, CG, outline, rail) are "
