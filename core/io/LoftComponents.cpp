@@ -5,6 +5,7 @@
 #include "model/BodyTube.h"
 #include "model/FinSet.h"
 #include "model/InnerParts.h"
+#include "model/Materials.h"
 #include "model/Protuberances.h"
 #include "model/Rocket.h"
 
@@ -23,6 +24,20 @@ struct PointList {
 };
 const PointList kFinPoints{"points", "x", "y", "x and y (in m)"};
 const PointList kLiftSlopeTable{"lift_slope_table", "mach", "slope", "mach and slope (per rad)"};
+
+// The attribute naming the material of each density property (model/Materials.h materialKey:
+// "material", a parachute's "line_material"), in spec order.
+std::vector<std::pair<int, std::string>> materialAttributes(const PropertySet& props)
+{
+    std::vector<std::pair<int, std::string>> out;
+    for (size_t i = 0; i < props.size(); ++i) {
+        MaterialKind kind;
+        const std::string attribute = materialKey(props.specs()[i].key);
+        if (materialKindOf(props.specs()[i].quantity, &kind) && !attribute.empty())
+            out.emplace_back(static_cast<int>(i), attribute);
+    }
+    return out;
+}
 
 void writePointList(pugi::xml_node e, const PointList& list,
                     const std::vector<std::pair<double, double>>& points)
@@ -120,8 +135,9 @@ void writeLoftComponent(pugi::xml_node parent, const Component& c)
 {
     pugi::xml_node e = parent.append_child(typeKey(c.type()));
     e.append_attribute("name") = c.name().c_str();
-    if (!c.materialName().empty())
-        e.append_attribute("material") = c.materialName().c_str();
+    for (const auto& [index, attribute] : materialAttributes(c.props()))
+        if (!c.materialName(index).empty())
+            e.append_attribute(attribute.c_str()) = c.materialName(index).c_str();
     if (c.type() == ComponentType::Rocket) {
         const auto& r = static_cast<const Rocket&>(c);
         e.append_child("designer").text() = r.designer.c_str();
@@ -142,11 +158,16 @@ std::unique_ptr<Component> readLoftComponent(const LoftXmlContext& ctx, const pu
     std::unique_ptr<Component> c = createComponent(type);
     if (pugi::xml_attribute a = elem.attribute("name"))
         c->setName(a.value());
-    if (pugi::xml_attribute a = elem.attribute("material"))
-        c->setMaterialName(a.value());
+    const auto materialAttrs = materialAttributes(c->props());
+    std::vector<const char*> known{"name"};
+    for (const auto& [index, attribute] : materialAttrs) {
+        if (pugi::xml_attribute a = elem.attribute(attribute.c_str()))
+            c->setMaterialName(index, a.value());
+        known.push_back(attribute.c_str());
+    }
+    known.push_back(nullptr);
     const std::string owner = c->name().empty() ? typeKey(type) : c->name();
-    static const char* const known[] = {"name", "material", nullptr};
-    ctx.warnUnknownAttributes(elem, owner, known);
+    ctx.warnUnknownAttributes(elem, owner, known.data());
 
     PropertyNodes given{elem, std::vector<pugi::xml_node>(c->props().size())};
     bool seenPoints = false, seenSlopes = false, seenDesigner = false, seenComment = false;

@@ -1,6 +1,8 @@
 #pragma once
 // The component tree <-> XML, generic over component types: each component is an element named
-// typeKey(type) (model/Component.h) with attributes name="..." and, when set, material="...";
+// typeKey(type) (model/Component.h) with attributes name="..." and, when set, the material name
+// of each density property: material="..." for "density", line_material="..." for a parachute's
+// "line_density" (the rule: the key with "density" replaced by "material");
 // inside it, first its properties (io/LoftProperties.h, all of them, in spec order), then the
 // type's extra data (rocket: <designer>, <comment>; free-form fins: <points>), then its child
 // components directly, in order. Reading accepts properties, extras and children in any order;

@@ -166,9 +166,54 @@ const StoredField kStoredFields[] = {
     {"flight_time", &StoredFlightResults::flightTime_s},
 };
 
+const char* const kSavedStatus[] = {"not_run", "flown", "failed", "could_not_run"};
+
+// <loft status="flown" inputs="..." apogee_m="..." .../>: Loft's last results of a case.
+void writeSavedResults(pugi::xml_node e, const SavedFlightResults& r)
+{
+    if (r.status == SavedFlightResults::Status::NotRun)
+        return;
+    pugi::xml_node o = e.append_child("loft");
+    o.append_attribute("status") = kSavedStatus[static_cast<int>(r.status)];
+    o.append_attribute("inputs") = r.inputs.c_str();
+    if (!r.message.empty())
+        o.append_attribute("message") = r.message.c_str();
+    for (const auto& [key, v] : r.values)
+        if (std::isfinite(v))
+            o.append_attribute(key.c_str()) = formatLoftNumber(v).c_str();
+}
+
+void readSavedResults(const LoftXmlContext& ctx, const pugi::xml_node& e, SavedFlightResults& r,
+                      const std::string& owner)
+{
+    const std::string status = e.attribute("status").value();
+    bool known = false;
+    for (int i = 1; i < 4; ++i)
+        if (status == kSavedStatus[i]) {
+            r.status = static_cast<SavedFlightResults::Status>(i);
+            known = true;
+        }
+    if (!known)
+        ctx.fail(e, owner + "/status", "'" + status + "' is not flown, failed or could_not_run");
+    r.inputs = e.attribute("inputs").value();
+    r.message = e.attribute("message").value();
+    // Every other attribute is a summary value (sim/FlightSummaryFields.h keys; the app shows the
+    // keys it knows).
+    for (const pugi::xml_attribute& a : e.attributes()) {
+        const std::string key = a.name();
+        if (key == "status" || key == "inputs" || key == "message")
+            continue;
+        double v = 0;
+        if (!parseLoftNumber(a.value(), &v) || !std::isfinite(v))
+            ctx.fail(e, owner + "/" + key, std::string("'") + a.value() + "' is not a number");
+        r.values.emplace_back(key, v);
+    }
+}
+
 // <simulations active="N">: one <case name="..."> per simulation. The active case holds only its
 // name (its settings are the sections above); the others hold <motor>, <conditions> and
-// <simulation> as the design does. <openrocket .../> carries OpenRocket's stored results.
+// <simulation> as the design does. <openrocket .../> carries OpenRocket's stored results, <loft
+// .../> Loft's last ones.
 void writeSimulations(pugi::xml_node root, const Design& d)
 {
     pugi::xml_node list = root.append_child("simulations");
@@ -190,6 +235,7 @@ void writeSimulations(pugi::xml_node root, const Design& d)
                 if (!std::isnan(c.openRocket.*f.field))
                     o.append_attribute(f.key) = formatLoftNumber(c.openRocket.*f.field).c_str();
         }
+        writeSavedResults(e, c.loft);
     }
 }
 
@@ -286,6 +332,8 @@ void readSimulations(const LoftXmlContext& ctx, const pugi::xml_node& list, Desi
             const std::string n = x.name();
             if (n == "openrocket")
                 readStoredResults(ctx, x, c.openRocket, owner + "/openrocket");
+            else if (n == "loft")
+                readSavedResults(ctx, x, c.loft, owner + "/loft");
             else if (isActive && (n == "motor" || n == "conditions" || n == "simulation"))
                 ctx.warn(x, owner + "/" + n,
                          "the active case takes the design's own settings; this one is ignored");

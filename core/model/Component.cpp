@@ -110,6 +110,21 @@ Component::Component(ComponentType type, const std::vector<PropertySpec>* specs,
 
 Component::~Component() = default;
 
+const std::string& Component::materialName(int densityIndex) const
+{
+    static const std::string none;
+    const auto it = materials_.find(densityIndex);
+    return it == materials_.end() ? none : it->second;
+}
+
+void Component::setMaterialName(int densityIndex, const std::string& m)
+{
+    if (m.empty())
+        materials_.erase(densityIndex);
+    else
+        materials_[densityIndex] = m;
+}
+
 void Component::setName(const std::string& n)
 {
     name_ = n;
@@ -195,7 +210,7 @@ std::unique_ptr<Component> Component::clone() const
 {
     std::unique_ptr<Component> c = cloneSelf();
     c->name_ = name_;
-    c->material_ = material_;
+    c->materials_ = materials_;
     c->props_ = props_;
     c->copyExtraFrom(*this);
     for (const auto& ch : children_) {

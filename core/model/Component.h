@@ -10,6 +10,7 @@
 #include "model/PropertySet.h"
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,8 +49,14 @@ public:
     ComponentType type() const { return type_; }
     const std::string& name() const { return name_; }
     void setName(const std::string& n);
-    const std::string& materialName() const { return material_; }
-    void setMaterialName(const std::string& m) { material_ = m; }
+    // The name of the material of the part (its "density" property), "" when not named.
+    const std::string& materialName() const { return materialName(DensityP); }
+    void setMaterialName(const std::string& m) { setMaterialName(DensityP, m); }
+    // The name of the material of any density property (a Density, SurfaceDensity or
+    // LinearDensity quantity: a parachute's "line_density" is its shroud lines' material). The
+    // density that counts is the property's value; the name is for display and files.
+    const std::string& materialName(int densityIndex) const;
+    void setMaterialName(int densityIndex, const std::string& m);
 
     const PropertySet& props() const { return props_; }
     // Sets one property (validated, throws InputError) and notifies the rocket.
@@ -102,7 +109,7 @@ protected:
 private:
     ComponentType type_;
     std::string name_;
-    std::string material_;
+    std::map<int, std::string> materials_;  // density property index -> material name
     PropertySet props_;
     Component* parent_ = nullptr;
     std::vector<std::unique_ptr<Component>> children_;

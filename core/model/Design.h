@@ -57,8 +57,29 @@ struct StoredFlightResults {
     }
 };
 
+// Loft's own last results of a simulation (the app's simulations list), kept in the .loft file so
+// that they show again after reopening (docs/design-format.md, "Simulations"). `inputs` names
+// what was flown: the app's digest of the simulation's inputs when it flew (ui/flight/
+// SimulationsPage fingerprint); a result whose digest is no longer the simulation's is outdated.
+// `values` are summary values by the keys of sim/FlightSummaryFields.h, SI, in that order.
+struct SavedFlightResults {
+    enum class Status { NotRun, Flown, Failed, CouldNotRun };  // Failed: flew, ended in a failure
+    Status status = Status::NotRun;
+    std::string inputs;
+    std::string message;  // why it failed or could not run
+    std::vector<std::pair<std::string, double>> values;
+    // The value of key `key`; NaN when not stored.
+    double value(const std::string& key) const
+    {
+        for (const auto& [k, v] : values)
+            if (k == key)
+                return v;
+        return NAN;
+    }
+};
+
 // One entry of a design's simulations list (as OpenRocket's): a name, a motor choice, launch
-// conditions and options, and the results OpenRocket stored with it, if any.
+// conditions and options, the results OpenRocket stored with it, if any, and Loft's last ones.
 //
 // One home for each setting: the Design's own motorRef / motorSettings / motor / conditions /
 // options are the settings of the *active* simulation, the one the editors change. The active
@@ -72,6 +93,7 @@ struct SimulationCase {
     LaunchConditions conditions;
     SimulationOptions options;
     StoredFlightResults openRocket;
+    SavedFlightResults loft;
 };
 
 // Monte Carlo settings: run count, seed, and the default dispersions a flyer expects without

@@ -56,9 +56,22 @@ bool materialKindOf(Quantity q, MaterialKind* kind)
         *kind = MaterialKind::Bulk;
     else if (q == Quantity::SurfaceDensity)
         *kind = MaterialKind::Surface;
+    else if (q == Quantity::LinearDensity)
+        *kind = MaterialKind::Line;
     else
         return false;
     return true;
+}
+
+std::string materialKey(const std::string& densityKey)
+{
+    static const std::string suffix = "density";
+    if (densityKey.size() < suffix.size())
+        return {};
+    const size_t stem = densityKey.size() - suffix.size();
+    if (densityKey.compare(stem, suffix.size(), suffix) != 0)
+        return {};
+    return densityKey.substr(0, stem) + "material";
 }
 
 const Material* findMaterial(MaterialKind kind, const std::string& name, const double* density)

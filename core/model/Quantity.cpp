@@ -18,6 +18,7 @@ const char* fileUnit(Quantity q)
     case Quantity::Angle: return "deg";
     case Quantity::Density: return "kg/m3";
     case Quantity::SurfaceDensity: return "kg/m2";
+    case Quantity::LinearDensity: return "kg/m";
     case Quantity::Time: return "s";
     case Quantity::Speed: return "m/s";
     case Quantity::Temperature: return "K";

@@ -11,6 +11,7 @@ enum class Quantity {
     Angle,         // rad (written in degrees in .loft files; see docs/design-format.md)
     Density,       // kg/m^3
     SurfaceDensity,// kg/m^2
+    LinearDensity, // kg/m (shroud lines, cords)
     Time,          // s
     Speed,         // m/s
     Temperature,   // K

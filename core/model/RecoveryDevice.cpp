@@ -36,8 +36,8 @@ static const std::vector<PropertySpec>* chuteSpecs()
         {"diameter", "Diameter", Quantity::Length, 0.6, 0, 100, true, {}, ""},
         {"line_count", "Shroud lines", Quantity::Count, 6, 0, 100, false, {}, ""},
         {"line_length", "Line length", Quantity::Length, 0.6, 0, 100, false, {}, ""},
-        {"line_density", "Line mass per length", Quantity::Ratio, 0.0023, 0, 1, false, {},
-         "kg/m"},
+        {"line_density", "Line mass per length", Quantity::LinearDensity, 0.0023, 0, 1, false, {},
+         "Linear density of the shroud lines' material"},
     });
     return &specs;
 }

@@ -458,9 +458,7 @@ std::unique_ptr<Component> OrkRocketBuilder::recovery(const pugi::xml_node& e, b
             return nullptr;
         setFrom(*d, "line_count", e, "linecount");
         setFrom(*d, "line_length", e, "linelength");
-        if (const pugi::xml_node lm = e.child("linematerial"))
-            if (const auto rho = ctx_.attributeNumber(lm, "density"))
-                set(*d, "line_density", *rho, lm);
+        readMaterial(*d, e, "linematerial", "line_density");
         if (e.child("spillholediameter") && ctx_.number(e, "spillholediameter", 0) > 0)
             warn(e.child("spillholediameter"), "the spill hole is not modelled (full canopy area used)");
     } else {

@@ -160,9 +160,11 @@ void OrkRocketBuilder::readMaterial(Component& c, const pugi::xml_node& e, const
     const pugi::xml_node m = e.child(element);
     if (!m)
         return;
+    // The name belongs to the density property it sets (<material> -> density, a parachute's
+    // <linematerial> -> line_density).
     const std::string name = m.text().get();
-    if (std::strcmp(element, "material") == 0 && !name.empty())
-        c.setMaterialName(name);
+    if (!name.empty() && c.props().has(densityKey))
+        c.setMaterialName(c.props().indexOf(densityKey), name);
     if (const auto d = ctx_.attributeNumber(m, "density"))
         set(c, densityKey, *d, m);
 }

@@ -8,6 +8,7 @@
 #include "model/NoseCone.h"
 #include "model/Protuberances.h"
 #include "model/RecoveryDevice.h"
+#include "model/Simulations.h"
 #include "model/Transition.h"
 #include "motor/ResolveMotor.h"
 #include "util/AtomicFile.h"
@@ -26,8 +27,13 @@ namespace loft {
 
 namespace {
 
-// OpenRocket reads configuration ids as UUIDs.
-const char* const kConfigId = "6c6f6674-0000-4000-8000-000000000001";
+// OpenRocket reads configuration ids as UUIDs: one per simulation, numbered from 1.
+std::string configId(std::size_t simulation)
+{
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "6c6f6674-0000-4000-8000-%012zu", simulation + 1);
+    return buf;
+}
 
 std::string num(double v)
 {
@@ -56,18 +62,23 @@ const char* methodName(int m)
 
 class Writer {
 public:
-    Writer(const Design& d, Warnings* w, const Motor* motor) : design_(d), warnings_(w)
-    {
-        if (motor)
-            motor_ = *motor;
-    }
+    Writer(const Design& d, Warnings* w, const Motor* motor) : design_(d), warnings_(w), activeMotor_(motor) {}
     std::string run();
 
 private:
+    // One OpenRocket motor configuration and simulation per Loft simulation: its settings (the
+    // design as that simulation flies it, model/Simulations.h) and its motor, if it resolved.
+    struct Config {
+        std::string id;
+        std::string name;
+        Design settings;
+        std::optional<Motor> motor;
+    };
     const Design& design_;
     Warnings* warnings_;
+    const Motor* activeMotor_;
     const Component* mount_ = nullptr;
-    std::optional<Motor> motor_;
+    std::vector<Config> configs_;
 
     void warn(const std::string& field, const std::string& message) const
     {
@@ -75,11 +86,14 @@ private:
             warnings_->push_back({{design_.sourcePath, 0, field}, message});
     }
     void common(pugi::xml_node e, const Component& c, bool positioned);
-    void material(pugi::xml_node e, const Component& c, const char* type);
+    // <element type="type" density="...">name</element> of density property `index`.
+    void material(pugi::xml_node e, const Component& c, const char* element, int index, const char* type);
     void component(pugi::xml_node parent, const Component& c);
     void motorMount(pugi::xml_node e, const Component& tube);
-    void conditions(pugi::xml_node sims);
+    void simulation(pugi::xml_node sims, const Config& config);
     void findMount();
+    void collectConfigs();
+    bool anyMotor() const;
 };
 
 void Writer::common(pugi::xml_node e, const Component& c, bool positioned)
@@ -102,11 +116,11 @@ void Writer::common(pugi::xml_node e, const Component& c, bool positioned)
     }
 }
 
-void Writer::material(pugi::xml_node e, const Component& c, const char* type)
+void Writer::material(pugi::xml_node e, const Component& c, const char* element, int index, const char* type)
 {
-    pugi::xml_node m = text(e, "material", c.materialName().empty() ? "Custom" : c.materialName());
+    pugi::xml_node m = text(e, element, c.materialName(index).empty() ? "Custom" : c.materialName(index));
     m.append_attribute("type") = type;
-    m.append_attribute("density") = num(c.prop(Component::DensityP)).c_str();
+    m.append_attribute("density") = num(c.prop(index)).c_str();
 }
 
 void Writer::findMount()
@@ -139,25 +153,34 @@ void Writer::motorMount(pugi::xml_node e, const Component& tube)
     text(mm, "ignitionevent", "automatic");
     number(mm, "ignitiondelay", 0);
     number(mm, "overhang", tube.props().get("motor_overhang"));
-    pugi::xml_node m = mm.append_child("motor");
-    m.append_attribute("configid") = kConfigId;
-    std::string type = motor_->motorType;
-    std::transform(type.begin(), type.end(), type.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    text(m, "type", type == "single-use" ? "single" : type.empty() ? "unknown" : type);
-    text(m, "manufacturer", motor_->manufacturer);
-    if (!motor_->digest.empty())
-        text(m, "digest", motor_->digest);
-    text(m, "designation", motor_->designation);
-    number(m, "diameter", motor_->diameter_m);
-    number(m, "length", motor_->length_m);
-    // A plugged motor has no ejection charge: OpenRocket's delay "none".
-    text(m, "delay", design_.options.get(SimulationOptions::MotorPlugged) != 0
-                         ? std::string("none")
-                         : num(design_.options.get(SimulationOptions::MotorDelay)));
-    pugi::xml_node ic = mm.append_child("ignitionconfiguration");
-    ic.append_attribute("configid") = kConfigId;
-    text(ic, "ignitionevent", "automatic");
-    number(ic, "ignitiondelay", 0);
+    for (const Config& c : configs_) {
+        if (!c.motor)
+            continue;
+        const Motor& motor = *c.motor;
+        const SimulationOptions& o = c.settings.options;
+        pugi::xml_node m = mm.append_child("motor");
+        m.append_attribute("configid") = c.id.c_str();
+        std::string type = motor.motorType;
+        std::transform(type.begin(), type.end(), type.begin(), [](unsigned char ch) { return std::tolower(ch); });
+        text(m, "type", type == "single-use" ? "single" : type.empty() ? "unknown" : type);
+        text(m, "manufacturer", motor.manufacturer);
+        if (!motor.digest.empty())
+            text(m, "digest", motor.digest);
+        text(m, "designation", motor.designation);
+        number(m, "diameter", motor.diameter_m);
+        number(m, "length", motor.length_m);
+        // A plugged motor has no ejection charge: OpenRocket's delay "none".
+        text(m, "delay", o.get(SimulationOptions::MotorPlugged) != 0 ? std::string("none")
+                                                                     : num(o.get(SimulationOptions::MotorDelay)));
+    }
+    for (const Config& c : configs_) {
+        if (!c.motor)
+            continue;
+        pugi::xml_node ic = mm.append_child("ignitionconfiguration");
+        ic.append_attribute("configid") = c.id.c_str();
+        text(ic, "ignitionevent", "automatic");
+        number(ic, "ignitiondelay", 0);
+    }
 }
 
 void Writer::component(pugi::xml_node parent, const Component& c)
@@ -173,7 +196,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         e = parent.append_child(nose ? "nosecone" : "transition");
         common(e, c, false);
         text(e, "finish", p.choiceName(Component::FinishP));
-        material(e, c, "bulk");
+        material(e, c, "material", Component::DensityP, "bulk");
         number(e, "length", s.length());
         if (s.filled())
             text(e, "thickness", "filled");
@@ -209,7 +232,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         common(e, c, !body);
         if (body)
             text(e, "finish", p.choiceName(Component::FinishP));
-        material(e, c, "bulk");
+        material(e, c, "material", Component::DensityP, "bulk");
         number(e, "length", c.length());
         if (body) {
             number(e, "thickness", p.get("thickness"));
@@ -219,7 +242,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
             number(e, "thickness", p.get("thickness"));
             text(e, "clusterconfiguration", "single");
         }
-        if (&c == mount_ && motor_)
+        if (&c == mount_ && anyMotor())
             motorMount(e, c);
         break;
     }
@@ -234,7 +257,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         number(e, "fincount", f.count());
         number(e, "rotation", 0);
         text(e, "finish", p.choiceName(Component::FinishP));
-        material(e, c, "bulk");
+        material(e, c, "material", Component::DensityP, "bulk");
         number(e, "thickness", f.thickness());
         text(e, "crosssection", p.choiceName(FinSet::CrossSectionP));
         number(e, "cant", f.cant_rad() * kDegreesPerRadian);
@@ -260,7 +283,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         e = parent.append_child("launchlug");
         common(e, c, true);
         text(e, "finish", p.choiceName(Component::FinishP));
-        material(e, c, "bulk");
+        material(e, c, "material", Component::DensityP, "bulk");
         number(e, "radius", p.get("outer_radius"));
         number(e, "length", c.length());
         number(e, "thickness", p.get("thickness"));
@@ -272,7 +295,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         number(e, "instanceseparation", p.get("spacing"));
         common(e, c, true);
         text(e, "finish", p.choiceName(Component::FinishP));
-        material(e, c, "bulk");
+        material(e, c, "material", Component::DensityP, "bulk");
         number(e, "outerdiameter", p.get("outer_diameter"));
         number(e, "innerdiameter", p.get("outer_diameter"));
         number(e, "height", p.get("height"));
@@ -285,7 +308,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         const bool ring = c.type() == T::CenteringRing;
         e = parent.append_child(ring ? "centeringring" : "bulkhead");
         common(e, c, true);
-        material(e, c, "bulk");
+        material(e, c, "material", Component::DensityP, "bulk");
         number(e, "length", c.length());
         if (p.get("outer_radius") > 0)
             number(e, "outerradius", p.get("outer_radius"));
@@ -316,7 +339,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         number(e, "packedlength", p.get("packed_length"));
         number(e, "packedradius", p.get("packed_radius"));
         number(e, "cd", r.cd());
-        material(e, c, "surface");
+        material(e, c, "material", Component::DensityP, "surface");
         static const char* const events[] = {"apogee", "altitude", "ejection"};
         text(e, "deployevent", events[std::clamp(static_cast<int>(r.deployEvent()), 0, 2)]);
         number(e, "deployaltitude", r.deployAltitude_m());
@@ -325,9 +348,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
             number(e, "diameter", p.get("diameter"));
             number(e, "linecount", p.get("line_count"));
             number(e, "linelength", p.get("line_length"));
-            pugi::xml_node lm = text(e, "linematerial", "Line");
-            lm.append_attribute("type") = "line";
-            lm.append_attribute("density") = num(p.get("line_density")).c_str();
+            material(e, c, "linematerial", Parachute::LineDensity, "line");
         } else {
             number(e, "striplength", p.get("strip_length"));
             number(e, "stripwidth", p.get("strip_width"));
@@ -345,16 +366,16 @@ void Writer::component(pugi::xml_node parent, const Component& c)
     }
 }
 
-void Writer::conditions(pugi::xml_node sims)
+void Writer::simulation(pugi::xml_node sims, const Config& config)
 {
-    const LaunchConditions& lc = design_.conditions;
+    const LaunchConditions& lc = config.settings.conditions;
     pugi::xml_node s = sims.append_child("simulation");
     s.append_attribute("status") = "outdated";
-    text(s, "name", "Loft");
+    text(s, "name", config.name);
     text(s, "simulator", "RK4Simulator");
     text(s, "calculator", "BarrowmanCalculator");
     pugi::xml_node c = s.append_child("conditions");
-    text(c, "configid", motor_ ? kConfigId : "");
+    text(c, "configid", config.motor && mount_ ? config.id : "");
     number(c, "launchrodlength", lc.get(LaunchConditions::RailLength));
     text(c, "launchintowind", "false");
     number(c, "launchrodangle", lc.get(LaunchConditions::RailAngle) * kDegreesPerRadian);
@@ -389,30 +410,58 @@ void Writer::conditions(pugi::xml_node sims)
         atm.append_attribute("model") = "isa";
     }
     if (!lc.atmosphereTable.empty())
-        warn("atmosphere", "OpenRocket has no sounding table: the standard atmosphere is written");
+        warn("atmosphere", config.name + ": OpenRocket has no sounding table: the standard atmosphere is written");
     number(c, "timestep", 0.05);
-    number(c, "maxtime", design_.options.get(SimulationOptions::MaxTime));
+    number(c, "maxtime", config.settings.options.get(SimulationOptions::MaxTime));
+}
+
+bool Writer::anyMotor() const
+{
+    for (const Config& c : configs_)
+        if (c.motor)
+            return true;
+    return false;
+}
+
+void Writer::collectConfigs()
+{
+    const std::size_t n = std::max<std::size_t>(1, design_.simulations.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool active = design_.simulations.empty() || static_cast<int>(i) == design_.activeSimulation;
+        Config c{configId(i),
+                 design_.simulations.empty() ? std::string("Simulation 1") : design_.simulations[i].name,
+                 design_.simulations.empty() ? design_ : simulationDesign(design_, static_cast<int>(i)),
+                 {}};
+        // The exact curve given for the active simulation, else the one the simulation holds,
+        // else its reference by the rules of every design reference (sim/ResolvedDesign.h).
+        if (active && activeMotor_)
+            c.motor = *activeMotor_;
+        else if (c.settings.motor)
+            c.motor = *c.settings.motor;
+        else if (!c.settings.motorRef.empty()) {
+            try {
+                c.motor = resolveMotorReference(c.settings.motorRef, design_.sourcePath);
+            } catch (const InputError& e) {
+                warn("motor", c.name + ": the motor is left out: " + e.what());
+            }
+        }
+        if (c.motor && c.motor->digest.empty())
+            warn("motor", c.name + ": " + c.motor->id()
+                              + " has no OpenRocket digest: OpenRocket picks its curve by designation");
+        if (c.settings.options.get(SimulationOptions::DragModel) != SimulationOptions::DragBuildUp)
+            warn("drag model", c.name + ": OpenRocket computes the drag itself: the drag model choice is not written");
+        configs_.push_back(std::move(c));
+    }
 }
 
 std::string Writer::run()
 {
     if (!design_.rocket)
         throw InputError({design_.sourcePath, 0, "rocket"}, "the design has no rocket");
-    if (!motor_ && !design_.motorRef.empty()) {
-        try {
-            // The rules of every design reference (sim/ResolvedDesign.h).
-            motor_ = resolveMotorReference(design_.motorRef, design_.sourcePath);
-        } catch (const InputError& e) {
-            warn("motor", std::string("the motor is left out: ") + e.what());
-        }
-    }
+    collectConfigs();
     findMount();
-    if (motor_ && !mount_)
+    if (anyMotor() && !mount_)
         warn("motor", "the rocket has no tube to hold the motor; it is left out");
-    if (motor_ && motor_->digest.empty())
-        warn("motor", motor_->id() + " has no OpenRocket digest: OpenRocket picks its curve by designation");
-    if (design_.options.get(SimulationOptions::DragModel) != SimulationOptions::DragBuildUp)
-        warn("drag model", "OpenRocket computes the drag itself: the drag model choice is not written");
 
     pugi::xml_document doc;
     pugi::xml_node decl = doc.append_child(pugi::node_declaration);
@@ -428,13 +477,17 @@ std::string Writer::run()
         text(r, "designer", rocket.designer);
     if (!rocket.comment.empty())
         text(r, "comment", rocket.comment);
-    pugi::xml_node mc = r.append_child("motorconfiguration");
-    mc.append_attribute("configid") = kConfigId;
-    mc.append_attribute("default") = "true";
-    for (std::size_t i = 0; i < rocket.childCount(); ++i) {
-        pugi::xml_node st = mc.append_child("stage");
-        st.append_attribute("number") = static_cast<int>(i);
-        st.append_attribute("active") = "true";
+    for (std::size_t k = 0; k < configs_.size(); ++k) {
+        pugi::xml_node mc = r.append_child("motorconfiguration");
+        mc.append_attribute("configid") = configs_[k].id.c_str();
+        // The active simulation's configuration is the one OpenRocket opens with.
+        if (design_.simulations.empty() || static_cast<int>(k) == design_.activeSimulation)
+            mc.append_attribute("default") = "true";
+        for (std::size_t i = 0; i < rocket.childCount(); ++i) {
+            pugi::xml_node st = mc.append_child("stage");
+            st.append_attribute("number") = static_cast<int>(i);
+            st.append_attribute("active") = "true";
+        }
     }
     text(r, "referencetype", "maximum");
     auto assembly = [&](pugi::xml_node e, const Component& a) {
@@ -459,7 +512,9 @@ std::string Writer::run()
         for (const auto& c : s->children())
             component(parts, *c);
     }
-    conditions(root.append_child("simulations"));
+    pugi::xml_node sims = root.append_child("simulations");
+    for (const Config& c : configs_)
+        simulation(sims, c);
     std::ostringstream out;
     doc.save(out, "  ", pugi::format_default, pugi::encoding_utf8);
     return out.str();

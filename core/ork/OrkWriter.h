@@ -7,8 +7,9 @@
 // Written: the rocket tree (every Loft component has an OpenRocket counterpart), materials by
 // name and density, finishes, mass and CG overrides (a stage's override covers its parts, as in
 // Loft), the motor as one motor configuration on the motor mount (manufacturer, designation,
-// OpenRocket digest when the bundled curve has one, ejection delay), and one simulation with the
-// launch conditions (rod, wind, site, ISA or site atmosphere). Loft-only settings (integrator
+// OpenRocket digest when the bundled curve has one, ejection delay) and the launch conditions
+// (rod, wind, site, ISA or site atmosphere) of every simulation of the design's list, each as a
+// motor configuration and a simulation of its name (the active one the default configuration). Loft-only settings (integrator
 // tolerance, drag model choice, Monte Carlo dispersions, wind levels' turbulence, inertia
 // overrides) have no OpenRocket element and are listed as warnings.
 //
@@ -23,8 +24,9 @@
 
 namespace loft {
 
-// `motor`, when given, is written instead of the one design.motorRef names (an imported design's
-// exact curve: OrkFlight::libraryMotor).
+// `motor`, when given, is written for the active simulation instead of the one design.motorRef
+// names (an imported design's exact curve: OrkFlight::libraryMotor); the other simulations'
+// motors are their own exact curves (SimulationCase::motor) or references.
 std::string serializeOrk(const Design& design, Warnings* warnings = nullptr, const Motor* motor = nullptr);
 // Replaces `path` atomically (util/AtomicFile.h); throws InputError naming the file.
 void writeOrkFile(const Design& design, const std::string& path, Warnings* warnings = nullptr,

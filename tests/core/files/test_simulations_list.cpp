@@ -15,7 +15,11 @@
 
 #include "NearCompare.h"
 
+#include <QFile>
+#include <QTemporaryDir>
 #include <QtTest>
+
+#include <cmath>
 
 using namespace loft;
 using loft::test::expectInputError;
@@ -92,6 +96,71 @@ private slots:
         QCOMPARE(back.conditions.get(LaunchConditions::WindSpeed), 0.0);
     }
 
+    void loftResultsAreWrittenAndRead()
+    {
+        // Loft's last results of each case (docs/design-format.md, "<loft>"), the active one's
+        // too: status, inputs digest, message and the summary values by key, back unchanged.
+        Design d = twoSimulations();
+        d.simulations[0].loft = {SavedFlightResults::Status::Flown, "ab12", "", {{"apogee_m", 238.512},
+                                                                            {"max_velocity_mps", 81.903}}};
+        d.simulations[1].loft = {SavedFlightResults::Status::Failed, "cd34", "tumbled & \"lost\"", {{"apogee_m", 12.5}}};
+        const std::string once = serializeLoft(d);
+        QVERIFY(once.find("<loft status=\"flown\" inputs=\"ab12\" apogee_m=\"238.512\" max_velocity_mps=\"81.903\" />")
+                != std::string::npos);
+        const Design back = parseLoft(once, kFile);
+        QCOMPARE(serializeLoft(back), once);
+        const SavedFlightResults& a = back.simulations[0].loft;
+        QCOMPARE(a.status, SavedFlightResults::Status::Flown);
+        QCOMPARE(a.inputs, std::string("ab12"));
+        QCOMPARE(a.value("apogee_m"), 238.512);
+        QCOMPARE(a.value("max_velocity_mps"), 81.903);
+        QVERIFY(std::isnan(a.value("drift_m")));
+        const SavedFlightResults& b = back.simulations[1].loft;
+        QCOMPARE(b.status, SavedFlightResults::Status::Failed);
+        QCOMPARE(b.message, std::string("tumbled & \"lost\""));
+        QCOMPARE(b.value("apogee_m"), 12.5);
+        // A case never flown writes no <loft>.
+        d.simulations[1].loft = {};
+        QVERIFY(serializeLoft(d).find("cd34") == std::string::npos);
+    }
+
+    // Export as .ork writes every simulation of the list (each its motor configuration, delay
+    // and launch conditions), and the list comes back from the file: "A simple model rocket"
+    // holds five (../shared/openrocket/stored-results.csv: Estes A8-3, B4-4, C6-3, C6-5, C6-7).
+    void orkExportWritesEverySimulation()
+    {
+        Warnings w;
+        Design a = openDesign(sharedPath("openrocket/examples/A simple model rocket.ork"), &w, "2");
+        QCOMPARE(int(a.simulations.size()), 5);
+        QCOMPARE(a.activeSimulation, 1);
+        // A launch condition of a simulation that is not the active one, to see it come back.
+        a.simulations[3].conditions.props.set(LaunchConditions::WindSpeed, 6.5);
+        QTemporaryDir dir;
+        const std::string path = (dir.path() + "/all.ork").toStdString();
+        saveDesign(a, path, &w);
+        const Design b = openDesign(path, &w);
+        QCOMPARE(int(b.simulations.size()), 5);
+        // The active simulation's configuration is OpenRocket's default (Loft's .ork reader opens
+        // the first simulation unless told which).
+        QFile f(QString::fromStdString(path));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY(f.readAll().contains("<motorconfiguration configid=\"6c6f6674-0000-4000-8000-000000000002\" default=\"true\">"));
+        const double delays[] = {3, 4, 3, 5, 7};
+        for (int i = 0; i < 5; ++i) {
+            const Design sa = simulationDesign(a, i), sb = simulationDesign(b, i);
+            QCOMPARE(b.simulations[static_cast<size_t>(i)].name, a.simulations[static_cast<size_t>(i)].name);
+            QVERIFY(sa.motor && sb.motor);
+            QCOMPARE(sb.motor->designation, sa.motor->designation);
+            QCOMPARE(sb.motor->digest, sa.motor->digest);
+            LOFT_COMPARE_ABS(sb.options.get(SimulationOptions::MotorDelay), delays[i], 1e-12);
+            LOFT_COMPARE_ABS(sb.conditions.get(LaunchConditions::WindSpeed), sa.conditions.get(LaunchConditions::WindSpeed),
+                             1e-12);
+        }
+        QVERIFY(simulationDesign(b, 0).motor->designation.find("A8") != std::string::npos);
+        QVERIFY(simulationDesign(b, 1).motor->designation.find("B4") != std::string::npos);
+        LOFT_COMPARE_ABS(simulationDesign(b, 3).conditions.get(LaunchConditions::WindSpeed), 6.5, 1e-12);
+    }
+
     void activeSimulationIsWrittenAndRead()
     {
         Design d = twoSimulations();
@@ -149,6 +218,12 @@ private slots:
         QTest::newRow("stored result not a number")
             << "<simulations><case name=\"A\"><openrocket apogee=\"high\"/></case></simulations>"
             << "simulations/case 1/openrocket/apogee";
+        QTest::newRow("Loft's result not a number")
+            << "<simulations><case name=\"A\"><loft status=\"flown\" inputs=\"x\" apogee_m=\"nan\"/></case></simulations>"
+            << "simulations/case 1/loft/apogee_m";
+        QTest::newRow("Loft's result of no status")
+            << "<simulations><case name=\"A\"><loft status=\"done\" inputs=\"x\"/></case></simulations>"
+            << "simulations/case 1/loft/status";
     }
 
     void badListsNameFileAndLine()

@@ -106,6 +106,8 @@ Design everyTypeDesign()
     setP(chute, "diameter", 0.914, 0.01);
     setP(chute, "deploy_event", 1);
     setP(chute, "deploy_altitude", 250, 5);
+    setP(chute, "line_density", 0.0035);
+    chute.setMaterialName(Parachute::LineDensity, "Braided nylon (3 mm, 1/8 in)");
     auto& streamer = add<Streamer>(tube, "Streamer");
     setP(streamer, "strip_length", 1.2);
     auto& tr = add<Transition>(stage, "Boat tail", "Aluminium");
@@ -235,6 +237,9 @@ void TestLoftFile::everyTypeRoundTrip()
 {
     const Design d = everyTypeDesign();
     const std::string first = serializeLoft(d);
+    // The shroud lines' material beside the canopy's (docs/design-format.md).
+    QVERIFY(first.find("<parachute name=\"Main\" material=\"Ripstop nylon\" line_material=\"Braided nylon (3 mm, 1/8 in)\">")
+            != std::string::npos);
     // Every component type appears as its element.
     for (int t = 0; t <= static_cast<int>(ComponentType::Streamer); ++t) {
         const std::string tag = std::string("<") + typeKey(static_cast<ComponentType>(t)) + " ";
@@ -254,6 +259,8 @@ void TestLoftFile::everyTypeRoundTrip()
         QCOMPARE(b[i]->type(), a[i]->type());
         QCOMPARE(b[i]->name(), a[i]->name());
         QCOMPARE(b[i]->materialName(), a[i]->materialName());
+        if (a[i]->type() == ComponentType::Parachute)
+            QCOMPARE(b[i]->materialName(Parachute::LineDensity), a[i]->materialName(Parachute::LineDensity));
         QCOMPARE(b[i]->childCount(), a[i]->childCount());
         comparePropertySets(b[i]->props(), a[i]->props());
     }

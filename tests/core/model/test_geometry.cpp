@@ -9,6 +9,8 @@
 #include "model/Design.h"
 #include "model/FinSet.h"
 #include "model/MassComponent.h"
+#include "model/Materials.h"
+#include "model/RecoveryDevice.h"
 #include "model/NoseCone.h"
 #include "model/Shape.h"
 #include "util/InputError.h"
@@ -137,6 +139,37 @@ private slots:
         const double mass = 1850 * M_PI * (0.05 * 0.05 - 0.048 * 0.048) * 1.2;
         LOFT_COMPARE_REL(m.mass_kg, mass, 1e-12);
         LOFT_COMPARE_REL(m.iyy_kgm2, mass * ((0.05 * 0.05 + 0.048 * 0.048) / 4 + 1.44 / 12), 1e-12);
+    }
+
+    void parachuteMassIsCanopyPlusShroudLines()
+    {
+        // OpenRocket's parachute mass: canopy area x surface density + line count x line length x
+        // the line material's linear density. By hand, a 0.9 m ripstop canopy (0.067 kg/m2) with
+        // 8 lines of 0.75 m braided nylon 3 mm (0.0035 kg/m):
+        //   pi/4 0.81 m2 x 0.067 kg/m2 = 0.042624 kg;  8 x 0.75 m x 0.0035 kg/m = 0.021 kg.
+        const Material* line = findMaterial(MaterialKind::Line, "Braided nylon (3 mm, 1/8 in)");
+        QVERIFY(line);
+        QCOMPARE(line->density, 0.0035);
+        Parachute p;
+        p.setProperty(Parachute::Diameter, 0.9);
+        p.setProperty(Component::DensityP, 0.067);
+        p.setProperty(Parachute::LineCount, 8);
+        p.setProperty(Parachute::LineLength, 0.75);
+        p.setProperty(Parachute::LineDensity, line->density);
+        p.setMaterialName(Parachute::LineDensity, line->name);
+        LOFT_COMPARE_REL(p.massProperties().mass_kg, M_PI / 4 * 0.81 * 0.067 + 8 * 0.75 * 0.0035, 1e-12);
+        LOFT_COMPARE_ABS(p.massProperties().mass_kg, 0.063624, 1e-6);
+        // The line material's name is its own, beside the canopy's; a clone keeps both.
+        p.setMaterialName("Ripstop nylon");
+        const auto copy = p.clone();
+        QCOMPARE(copy->materialName(), std::string("Ripstop nylon"));
+        QCOMPARE(copy->materialName(Parachute::LineDensity), std::string("Braided nylon (3 mm, 1/8 in)"));
+        MaterialKind kind;
+        QVERIFY(materialKindOf(p.props().specs()[Parachute::LineDensity].quantity, &kind));
+        QCOMPARE(kind, MaterialKind::Line);
+        QCOMPARE(materialKey("line_density"), std::string("line_material"));
+        QCOMPARE(materialKey("density"), std::string("material"));
+        QCOMPARE(materialKey("diameter"), std::string());
     }
 
     void massSumsNeedComponentMass()

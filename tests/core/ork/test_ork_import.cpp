@@ -248,6 +248,11 @@ void TestOrkImport::simpleModelRocketEqualsItsXml()
     LOFT_COMPARE_ABS(chute.prop(Parachute::LineCount), 6, 0);
     LOFT_COMPARE_ABS(chute.prop(Parachute::LineLength), 0.3, 1e-12);
     LOFT_COMPARE_ABS(chute.prop(Parachute::LineDensity), 0.0018, 1e-12);
+    // <linematerial type="line" density="0.0018" group="Custom">Elastic cord (round 2mm, 1/16 in)
+    QCOMPARE(chute.materialName(Parachute::LineDensity), std::string("Elastic cord (round 2mm, 1/16 in)"));
+    QCOMPARE(chute.materialName(), std::string("Ripstop nylon"));
+    // Canopy + lines, by hand: pi/4 0.3^2 x 0.067 + 6 x 0.3 x 0.0018 kg.
+    LOFT_COMPARE_REL(chute.computedMass().mass_kg, M_PI / 4 * 0.09 * 0.067 + 6 * 0.3 * 0.0018, 1e-12);
     LOFT_COMPARE_ABS(chute.prop(Component::DensityP), 0.067, 1e-12);
     LOFT_COMPARE_ABS(chute.absoluteX(), 0.1 + 0.032, 1e-12);
     // Shock cord: 0.4 m of 0.0018 kg/m cord.
