@@ -196,21 +196,37 @@ void DesignDocument::setMotor(const std::string& ref, const MotorSettings& setti
     resolveMotor();
 }
 
-void DesignDocument::setMaterial(const ComponentPath& path, const std::string& name, double density)
+void DesignDocument::setMaterial(const ComponentPath& path, int densityIndex, const std::string& name, double density)
 {
     Component* c = component(path);
     if (!c)
         return;
     Batch batch(this);
-    c->setMaterialName(name);
-    setProperty(PropertyTarget::component(path), Component::DensityP, false, density);
+    c->setMaterialName(densityIndex, name);
+    setProperty(PropertyTarget::component(path), densityIndex, false, density);
 }
 
 void DesignDocument::setSimulations(const std::vector<SimulationCase>& list, int active)
 {
     Batch batch(this, ChangeConditions | ChangeOptions | ChangeMotor | ChangeMass | ChangeSimulations);
-    replaceSimulations(*design_, list, active);
+    std::vector<SimulationCase> next = list;
+    for (SimulationCase& c : next)
+        for (const SimulationCase& now : design_->simulations)
+            if (now.name == c.name)
+                c.loft = now.loft;
+    replaceSimulations(*design_, std::move(next), active);
     resolveMotor();
+}
+
+void DesignDocument::setSimulationResults(const std::string& name, const SavedFlightResults& results)
+{
+    for (SimulationCase& c : design_->simulations)
+        if (c.name == name) {
+            Batch batch(this, ChangeSimulationResults);
+            c.loft = results;
+            if (undo_->isClean())
+                undo_->resetClean();  // unsaved results: the design is modified (no clean state)
+        }
 }
 
 void DesignDocument::setWindLevels(const std::vector<LaunchConditions::WindLevel>& levels)
@@ -228,6 +244,16 @@ void DesignDocument::setFinPoints(const ComponentPath& path, const std::vector<s
     // list leaves the design as it was and raises no changed().
     Batch batch(this);
     fins->setPoints(points);
+}
+
+void DesignDocument::setLiftSlopeTable(const ComponentPath& path, const std::vector<std::pair<double, double>>& table)
+{
+    auto* fins = dynamic_cast<FinSet*>(component(path));
+    if (!fins)
+        throw InputError({"", 0, "lift_slope_table"}, "no fin set at this place in the rocket");
+    // setLiftSlopeTable validates before it assigns and notifies (aero).
+    Batch batch(this);
+    fins->setLiftSlopeTable(table);
 }
 
 std::string DesignDocument::tablePath(TablePath which) const

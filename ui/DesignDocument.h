@@ -66,18 +66,29 @@ public:
     // when the value is outside the spec's range (commands validate before pushing).
     void setProperty(const PropertyTarget& target, int index, bool sigma, double value);
     void setMotorRef(const std::string& ref);
-    // A part's material: its name (Component::materialName) and density, in one change.
-    void setMaterial(const ComponentPath& path, const std::string& name, double density);
+    // A material of a part: the name (Component::materialName) and value of its density property
+    // `densityIndex` (the part's "density", a parachute's "line_density"), in one change.
+    void setMaterial(const ComponentPath& path, int densityIndex, const std::string& name, double density);
     // The motor reference together with the design's own motor numbers (masses, size, ...).
     void setMotor(const std::string& ref, const MotorSettings& settings);
     void setWindLevels(const std::vector<LaunchConditions::WindLevel>& levels);
     // Replaces the simulations list and the active simulation, whose settings become the
     // design's (model/Simulations.h replaceSimulations).
+    // The results of each entry are kept across this (an undo of a list edit does not bring back
+    // older results): an entry of a name the current list has takes the current entry's.
     void setSimulations(const std::vector<SimulationCase>& list, int active);
+    // Loft's last results of the simulation named `name` (nothing if there is none): not an edit
+    // (no undo step, no flight input changes) but saved with the design, so the design counts as
+    // modified until it is saved.
+    void setSimulationResults(const std::string& name, const SavedFlightResults& results);
     // Replaces the outline of the free-form fin set at `path` (SI, m). Throws InputError when
     // there is no free-form fin set there or the points are invalid (FreeformFinSet::setPoints);
     // the design is then unchanged.
     void setFinPoints(const ComponentPath& path, const std::vector<std::pair<double, double>>& points);
+    // Replaces the lift-curve slope table (Mach, per radian) of the fin set at `path`; empty: the
+    // fins' lift_slope number applies. Throws InputError when there is no fin set there or the
+    // table is invalid (FinSet::setLiftSlopeTable); the design is then unchanged.
+    void setLiftSlopeTable(const ComponentPath& path, const std::vector<std::pair<double, double>>& table);
 
     // The file paths of tables the simulation reads (relative to the design's folder, or
     // absolute; empty = none): the CSV sounding of the launch conditions and the C_D(Mach) tables

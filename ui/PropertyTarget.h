@@ -15,6 +15,7 @@ enum DocumentChange : unsigned {
     ChangeDocument = 1u << 12,  // a new, opened or reloaded design: everything changed
     ChangeSigma = 1u << 13,     // a standard deviation only (no effect on a nominal flight)
     ChangeSimulations = 1u << 14,  // the simulations list (names, entries, the active one)
+    ChangeSimulationResults = 1u << 15,  // Loft's last results of a simulation (no flight input)
     ChangeEverything = 0xffffffffu,
 };
 

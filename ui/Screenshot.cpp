@@ -109,10 +109,14 @@ int takeScreenshot(MainWindow& w, const ScreenshotRequest& r)
         else if (r.tab == "flight")
             tab = MainWindow::FlightTab;
         else if (r.tab == "simulations") {
-            // The list with every simulation flown (its results beside OpenRocket's).
+            // The list with every simulation flown (its results beside OpenRocket's), without
+            // marking the design modified (the results would be saved with it).
             tab = MainWindow::SimulationsTab;
+            const bool clean = !w.document()->isModified();
             if (w.simulationsPage()->runAll())
                 w.simulationsPage()->waitForFinished();
+            if (clean)
+                w.document()->undoStack()->setClean();
         }
         else if (r.tab == "montecarlo")
             tab = MainWindow::MonteCarloTab;

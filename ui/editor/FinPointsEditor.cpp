@@ -1,6 +1,7 @@
 #include "editor/FinPointsEditor.h"
 
 #include "editor/FinPlanformView.h"
+#include "widgets/PointTable.h"
 #include "widgets/UnitSystem.h"
 #include "commands/SetFinPointsCommand.h"
 #include "model/FinSet.h"
@@ -34,20 +35,11 @@ FinPointsEditor::FinPointsEditor(DesignDocument* doc, ComponentPath path, QWidge
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setMinimumHeight(140);
     l->addWidget(table_);
-    auto* buttons = new QHBoxLayout;
-    add_ = new QPushButton(tr("Add row"), this);
-    remove_ = new QPushButton(tr("Remove row"), this);
-    add_->setToolTip(tr("Insert a point half-way between the selected point and the next"));
-    remove_->setToolTip(tr("Remove the selected point"));
-    buttons->addWidget(add_);
-    buttons->addWidget(remove_);
-    buttons->addStretch(1);
-    l->addLayout(buttons);
-    error_ = new QLabel(this);
-    error_->setStyleSheet(QStringLiteral("color: #c62828; font-size: small;"));
-    error_->setWordWrap(true);
-    error_->hide();
-    l->addWidget(error_);
+    const PointTableControls controls = addPointTableControls(l, this, tr("Insert a point half-way between the selected point and the next"),
+                                                              tr("Remove the selected point"));
+    add_ = controls.add;
+    remove_ = controls.remove;
+    error_ = controls.error;
 
     connect(table_, &QTableWidget::itemChanged, this, [this] {
         if (!filling_)
@@ -83,26 +75,7 @@ void FinPointsEditor::refresh()
     const Points pts = designPoints();
     filling_ = true;
     table_->setHorizontalHeaderLabels({tr("x (%1)").arg(u.symbol), tr("y (%1)").arg(u.symbol)});
-    const int current = table_->currentRow();
-    table_->setRowCount(static_cast<int>(pts.size()));
-    for (int r = 0; r < table_->rowCount(); ++r) {
-        const auto& p = pts[static_cast<size_t>(r)];
-        const double v[2] = {p.first, p.second};
-        for (int c = 0; c < 2; ++c) {
-            // Existing items are updated in place: refresh() also runs from inside the
-            // itemChanged() of a cell edit, when that item must stay alive.
-            const QString text = QString::number(u.toDisplay(v[c]), 'f', u.decimals);
-            if (QTableWidgetItem* item = table_->item(r, c)) {
-                item->setText(text);
-            } else {
-                item = new QTableWidgetItem(text);
-                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-                table_->setItem(r, c, item);
-            }
-        }
-    }
-    if (current >= 0 && current < table_->rowCount())
-        table_->setCurrentCell(current, table_->currentColumn() < 0 ? 0 : table_->currentColumn());
+    fillPointTable(table_, pts, [&u](int, double v) { return QString::number(u.toDisplay(v), 'f', u.decimals); });
     filling_ = false;
     view_->setPoints(pts);
     view_->setCurrentPoint(table_->currentRow());
@@ -111,25 +84,15 @@ void FinPointsEditor::refresh()
 
 void FinPointsEditor::showError(const QString& message)
 {
-    error_->setText(message);
-    error_->setVisible(!message.isEmpty());
+    setPointTableError(error_, message);
 }
 
 void FinPointsEditor::apply(const Points& points)
 {
     auto* cmd = new SetFinPointsCommand(doc_, path_, points);
-    if (!cmd->isValid()) {
-        showError(tr("Refused: %1").arg(cmd->error()));
-        delete cmd;
+    const QString refusal = cmd->error();
+    if (!pushPointListCommand(doc_->undoStack(), cmd, refusal, points == designPoints(), error_))
         refresh();  // the design kept its points: show them again
-        return;
-    }
-    showError({});
-    if (points == designPoints()) {
-        delete cmd;
-        return;
-    }
-    doc_->undoStack()->push(cmd);
 }
 
 void FinPointsEditor::applyTable()

@@ -8,7 +8,7 @@ namespace loft::ui {
 
 namespace {
 // Sigmas and the dispersion settings change Monte Carlo only; names change nothing flown.
-constexpr unsigned kIrrelevant = ChangeSigma | ChangeDispersion;
+constexpr unsigned kIrrelevant = ChangeSigma | ChangeDispersion | ChangeSimulationResults;
 } // namespace
 
 LiveFlight::LiveFlight(DesignDocument* doc, QObject* parent) : QObject(parent), doc_(doc)

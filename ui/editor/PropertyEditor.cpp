@@ -1,6 +1,7 @@
 #include "editor/PropertyEditor.h"
 
 #include "editor/FinPointsEditor.h"
+#include "editor/LiftSlopeTableEditor.h"
 #include "widgets/QuantityField.h"
 #include "widgets/UnitSystem.h"
 #include "commands/RenameComponentCommand.h"
@@ -109,7 +110,8 @@ void PropertyEditor::setTarget(const PropertyTarget& target)
     }
     // The points table is tied to its component's path.
     const bool sameForm = target_ && target_->kind == target.kind && builtFor_ == &s->specs()
-                          && (!finPoints_ || target_->path == target.path);
+                          && (!finPoints_ || target_->path == target.path)
+                          && (!liftSlopes_ || target_->path == target.path);
     target_ = target;
     if (sameForm)
         refreshValues();
@@ -144,6 +146,7 @@ void PropertyEditor::rebuild()
     nameEdit_ = nullptr;
     typeLabel_ = nullptr;
     finPoints_ = nullptr;
+    liftSlopes_ = nullptr;
     builtFor_ = nullptr;
     auto* old = body_;
     body_ = new QWidget(this);
@@ -176,19 +179,24 @@ void PropertyEditor::rebuild()
                 nameEdit_->setModified(false);
         });
     }
-    material_ = nullptr;
+    materials_.clear();
     for (size_t i = 0; i < s->size(); ++i) {
         const std::string& key = s->specs()[i].key;
         if (!keys_.empty() && std::find(keys_.begin(), keys_.end(), key) == keys_.end())
             continue;
         MaterialKind kind;
-        if (key == "density" && target_->kind == PropertyTarget::ComponentProps
-            && materialKindOf(s->specs()[i].quantity, &kind))
-            addMaterialRow(kind, gridRow++);
+        if (target_->kind == PropertyTarget::ComponentProps && materialKindOf(s->specs()[i].quantity, &kind))
+            addMaterialRow(static_cast<int>(i), kind, gridRow++);
         addRow(static_cast<int>(i), gridRow);
         gridRow += 2;
     }
-    // The outline of a free-form fin is a list, not a number: its own table below the fields.
+    // A fin set's lift slope against Mach and a free-form fin's outline are lists, not numbers:
+    // their own tables below the fields.
+    if (target_->kind == PropertyTarget::ComponentProps && dynamic_cast<const FinSet*>(doc_->component(target_->path))
+        && (keys_.empty() || std::find(keys_.begin(), keys_.end(), "lift_slope") != keys_.end())) {
+        liftSlopes_ = new LiftSlopeTableEditor(doc_, target_->path, body_);
+        grid_->addWidget(liftSlopes_, gridRow++, 0, 1, 4);
+    }
     if (target_->kind == PropertyTarget::ComponentProps
         && dynamic_cast<const FreeformFinSet*>(doc_->component(target_->path))) {
         finPoints_ = new FinPointsEditor(doc_, target_->path, body_);
@@ -197,19 +205,31 @@ void PropertyEditor::rebuild()
     refreshValues();
 }
 
-void PropertyEditor::addMaterialRow(MaterialKind kind, int gridRow)
+QComboBox* PropertyEditor::materialCombo(const std::string& densityKey) const
 {
-    grid_->addWidget(new QLabel(tr("Material"), body_), gridRow, 0);
-    material_ = new QComboBox(body_);
-    material_->setObjectName(QStringLiteral("material"));
-    material_->setToolTip(tr("A listed material sets the part's material name and density; Custom keeps the "
-                             "density typed below"));
-    const Quantity q = kind == MaterialKind::Bulk ? Quantity::Density : Quantity::SurfaceDensity;
+    const PropertySet* s = set();
+    const int index = s ? s->indexOf(densityKey) : -1;
+    for (const MaterialRow& m : materials_)
+        if (m.index == index)
+            return m.combo;
+    return nullptr;
+}
+
+void PropertyEditor::addMaterialRow(int densityIndex, MaterialKind kind, int gridRow)
+{
+    const bool lines = kind == MaterialKind::Line;
+    grid_->addWidget(new QLabel(lines ? tr("Line material") : tr("Material"), body_), gridRow, 0);
+    auto* combo = new QComboBox(body_);
+    const std::string& key = set()->specs()[static_cast<size_t>(densityIndex)].key;
+    combo->setObjectName(QString::fromStdString(materialKey(key)));
+    combo->setToolTip(tr("A listed material sets the material's name and density; Custom keeps the "
+                         "density typed below"));
+    const Quantity q = set()->specs()[static_cast<size_t>(densityIndex)].quantity;
     for (const Material& m : materials(kind))
-        material_->addItem(tr("%1 (%2)").arg(QString::fromUtf8(m.name), UnitSystem::instance().format(m.density, q)),
-                           QString::fromUtf8(m.name));
-    material_->addItem(tr("Custom"), QString());  // the last item: the part's own name and density
-    connect(material_, QOverload<int>::of(&QComboBox::activated), this, [this, kind](int i) {
+        combo->addItem(tr("%1 (%2)").arg(QString::fromUtf8(m.name), UnitSystem::instance().format(m.density, q)),
+                       QString::fromUtf8(m.name));
+    combo->addItem(tr("Custom"), QString());  // the last item: the part's own name and density
+    connect(combo, QOverload<int>::of(&QComboBox::activated), this, [this, kind, densityIndex](int i) {
         const Component* c = target_ ? doc_->component(target_->path) : nullptr;
         if (!c)
             return;
@@ -219,28 +239,29 @@ void PropertyEditor::addMaterialRow(MaterialKind kind, int gridRow)
             return;
         }
         const Material& m = list[static_cast<size_t>(i)];
-        if (c->materialName() != m.name || c->prop(Component::DensityP) != m.density)
-            doc_->undoStack()->push(new SetMaterialCommand(doc_, target_->path, m.name, m.density));
+        if (c->materialName(densityIndex) != m.name || c->prop(densityIndex) != m.density)
+            doc_->undoStack()->push(new SetMaterialCommand(doc_, target_->path, densityIndex, m.name, m.density));
     });
-    grid_->addWidget(material_, gridRow, 1, 1, 3);
+    grid_->addWidget(combo, gridRow, 1, 1, 3);
+    materials_.push_back({densityIndex, kind, combo});
 }
 
-void PropertyEditor::refreshMaterial()
+void PropertyEditor::refreshMaterials()
 {
-    const Component* c = material_ && target_ ? doc_->component(target_->path) : nullptr;
+    const Component* c = target_ ? doc_->component(target_->path) : nullptr;
     if (!c)
         return;
-    const double density = c->prop(Component::DensityP);
-    MaterialKind kind = MaterialKind::Bulk;
-    materialKindOf(c->props().specs()[Component::DensityP].quantity, &kind);
-    const Material* m = findMaterial(kind, c->materialName(), &density);
-    const int custom = material_->count() - 1;
-    QSignalBlocker block(material_);
-    material_->setCurrentIndex(m ? material_->findData(QString::fromUtf8(m->name)) : custom);
-    // A material that is not listed (or a listed name with another density) keeps its name.
-    material_->setItemText(custom, c->materialName().empty() || m
-                                       ? tr("Custom")
-                                       : tr("Custom: %1").arg(QString::fromStdString(c->materialName())));
+    for (const MaterialRow& row : materials_) {
+        const double density = c->prop(row.index);
+        const std::string& name = c->materialName(row.index);
+        const Material* m = findMaterial(row.kind, name, &density);
+        const int custom = row.combo->count() - 1;
+        QSignalBlocker block(row.combo);
+        row.combo->setCurrentIndex(m ? row.combo->findData(QString::fromUtf8(m->name)) : custom);
+        // A material that is not listed (or a listed name with another density) keeps its name.
+        row.combo->setItemText(custom, name.empty() || m ? tr("Custom")
+                                                         : tr("Custom: %1").arg(QString::fromStdString(name)));
+    }
 }
 
 void PropertyEditor::addRow(int index, int gridRow)
@@ -404,7 +425,19 @@ void PropertyEditor::refreshValues()
         if (r.sigma)
             r.sigma->setEnabled(enabled);
     }
-    refreshMaterial();
+    refreshMaterials();
+    // A lift-slope table replaces the fins' lift_slope number (FinSet.h).
+    if (target_->kind == PropertyTarget::ComponentProps)
+        if (const auto* fins = dynamic_cast<const FinSet*>(doc_->component(target_->path)))
+            if (QWidget* w = editorFor("lift_slope")) {
+                const bool table = !fins->liftSlopeTable().empty();
+                w->setEnabled(!table);
+                // The field's own tooltip (help and range) comes back with the number.
+                if (!w->property("ownToolTip").isValid())
+                    w->setProperty("ownToolTip", w->toolTip());
+                w->setToolTip(table ? tr("Not used: the lift-slope table below sets the slope")
+                                    : w->property("ownToolTip").toString());
+            }
     // Wind levels replace the constant wind (Wind.h): its speed and direction then do nothing.
     if (target_->kind == PropertyTarget::Conditions) {
         const bool levels = !doc_->design().conditions.windLevels.empty();

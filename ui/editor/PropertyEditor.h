@@ -8,8 +8,9 @@
 // only matter for one choice of another (the constant C_D for the constant drag model, the deploy
 // altitude for deployment at an altitude, the site temperature and pressure when they are used)
 // are enabled only then (enabledWhen() in the source).
-// For a component target the form starts with its name; a free-form fin set's form ends with
-// its outline points (FinPointsEditor).
+// For a component target the form starts with its name; a fin set's form ends with its
+// lift-curve slope table against Mach (LiftSlopeTableEditor; while it has rows the lift_slope
+// field is greyed) and a free-form fin set's with its outline points (FinPointsEditor).
 // Every edit pushes a SetPropertyCommand / RenameComponentCommand; the form never writes the
 // design. It follows the document: undo, redo and edits elsewhere refresh the shown values.
 #include "DesignDocument.h"
@@ -29,6 +30,7 @@ class QLineEdit;
 namespace loft::ui {
 
 class FinPointsEditor;
+class LiftSlopeTableEditor;
 class QuantityField;
 
 class PropertyEditor : public QWidget {
@@ -49,10 +51,13 @@ public:
     QWidget* editorFor(const std::string& key) const;
     QuantityField* sigmaFieldFor(const std::string& key) const;
     QLineEdit* nameEdit() const { return nameEdit_; }
-    // The material choice of a part with a density; nullptr for other targets.
-    QComboBox* materialCombo() const { return material_; }
+    // The material choice above a density property of a part ("density": the part's material;
+    // "line_density": a parachute's shroud lines'); nullptr when not shown.
+    QComboBox* materialCombo(const std::string& densityKey = "density") const;
     // The points table of a free-form fin set target; nullptr otherwise.
     FinPointsEditor* finPointsEditor() const { return finPoints_; }
+    // The lift-slope table of a fin set target; nullptr otherwise.
+    LiftSlopeTableEditor* liftSlopeTableEditor() const { return liftSlopes_; }
 
 private:
     struct Row {
@@ -67,10 +72,15 @@ private:
     void refreshValues();
     const Row* rowFor(const std::string& key) const;  // nullptr if the key has no row
     void addRow(int index, int gridRow);
-    // The materials combo above a part's density (model/Materials.h): listed materials of the
-    // kind the part needs and "Custom".
-    void addMaterialRow(MaterialKind kind, int gridRow);
-    void refreshMaterial();
+    // The materials combo above a part's density property (model/Materials.h): listed materials
+    // of the property's kind and "Custom".
+    struct MaterialRow {
+        int index;  // the density property
+        MaterialKind kind;
+        QComboBox* combo;
+    };
+    void addMaterialRow(int densityIndex, MaterialKind kind, int gridRow);
+    void refreshMaterials();
     void push(int index, bool sigma, double value);
     const PropertySet* set() const;
 
@@ -84,7 +94,8 @@ private:
     QLineEdit* nameEdit_ = nullptr;
     QLabel* typeLabel_ = nullptr;
     FinPointsEditor* finPoints_ = nullptr;
-    QComboBox* material_ = nullptr;
+    LiftSlopeTableEditor* liftSlopes_ = nullptr;
+    std::vector<MaterialRow> materials_;
     std::vector<Row> rows_;
 };
 

@@ -66,7 +66,7 @@ FlightPage::FlightPage(DesignDocument* doc, QWidget* parent)
     });
     connect(runner_, &SimulationRunner::finished, this, [this] { onFinished(runner_->last()); });
     connect(doc, &DesignDocument::changed, this, [this](unsigned f) {
-        if (runner_->last().ran && (f & ~unsigned(ChangeSigma | ChangeDispersion)) != 0)
+        if (runner_->last().ran && (f & ~unsigned(ChangeSigma | ChangeDispersion | ChangeSimulationResults)) != 0)
             stale_->show();
     });
 }

@@ -6,6 +6,9 @@
 #include "io/LoftFile.h"
 #include "model/Simulations.h"
 #include "motor/Motor.h"
+#include "sim/FlightSummaryFields.h"
+
+#include <QCryptographicHash>
 
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -58,6 +61,12 @@ std::string SimulationsPage::fingerprint(const Design& d, int index)
     return text;
 }
 
+std::string SimulationsPage::inputsDigest(const Design& d, int index)
+{
+    const QByteArray text = QByteArray::fromStdString(fingerprint(d, index));
+    return QCryptographicHash::hash(text, QCryptographicHash::Sha256).toHex().toStdString();
+}
+
 SimulationsPage::SimulationsPage(DesignDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc)
 {
     table_ = new QTableWidget(0, ColumnCount, this);
@@ -105,11 +114,7 @@ SimulationsPage::SimulationsPage(DesignDocument* doc, QWidget* parent) : QWidget
         rename_->setEnabled(row >= 0);
         activate_->setEnabled(row >= 0 && row != doc_->design().activeSimulation);
     });
-    connect(doc_, &DesignDocument::changed, this, [this](unsigned f) {
-        if (f & ChangeDocument)
-            records_.clear();  // another design: its own results
-        refresh();
-    });
+    connect(doc_, &DesignDocument::changed, this, &SimulationsPage::refresh);
     connect(&UnitSystem::instance(), &UnitSystem::changed, this, &SimulationsPage::refresh);
     connect(&watcher_, &QFutureWatcherBase::finished, this, &SimulationsPage::onFinished);
     refresh();
@@ -131,14 +136,15 @@ QString SimulationsPage::statusText(int row) const
     const Design& d = doc_->design();
     if (row < 0 || row >= static_cast<int>(d.simulations.size()))
         return {};
-    const auto it = records_.find(QString::fromStdString(d.simulations[static_cast<size_t>(row)].name));
-    if (it == records_.end() || (!it->ran && it->error.isEmpty()))
+    const SavedFlightResults& r = d.simulations[static_cast<size_t>(row)].loft;
+    using S = SavedFlightResults::Status;
+    if (r.status == S::NotRun)
         return tr("not run");
-    if (it->fingerprint != fingerprint(d, row))
+    if (r.inputs != inputsDigest(d, row))
         return tr("outdated");
-    if (!it->ran)
+    if (r.status == S::CouldNotRun)
         return tr("could not run");
-    return it->ok ? tr("up to date") : tr("failed");
+    return r.status == S::Flown ? tr("up to date") : tr("failed");
 }
 
 void SimulationsPage::refresh()
@@ -151,9 +157,8 @@ void SimulationsPage::refresh()
         const SimulationCase& c = d.simulations[static_cast<size_t>(r)];
         // The active entry's own settings fields are not its home (Design.h): show the design's.
         const SimulationCase shown = r == d.activeSimulation ? captureSimulation(d, c.name) : c;
-        const auto it = records_.find(QString::fromStdString(c.name));
-        const Record rec = it == records_.end() ? Record{} : *it;
-        const bool ok = rec.ran && rec.ok;
+        const SavedFlightResults& rec = c.loft;
+        const bool ok = rec.status == SavedFlightResults::Status::Flown;
         const StoredFlightResults& o = c.openRocket;
         const QString name = (r == d.activeSimulation ? QStringLiteral("\u25cf ") : QStringLiteral("   "))
                              + QString::fromStdString(c.name);
@@ -162,11 +167,12 @@ void SimulationsPage::refresh()
             name,
             motorName(shown),
             status,
-            valueText(ok, rec.apogee_m, o.apogee_m, Quantity::Length, LengthScale::Distance),
-            valueText(ok, rec.maxVelocity_mps, o.maxVelocity_mps, Quantity::Speed, LengthScale::Part),
-            valueText(ok, rec.timeToApogee_s, o.timeToApogee_s, Quantity::Time, LengthScale::Part),
-            valueText(ok, rec.optimumDelay_s, o.optimumDelay_s, Quantity::Time, LengthScale::Part),
-            valueText(ok, rec.groundHit_mps, o.groundHitVelocity_mps, Quantity::Speed, LengthScale::Part),
+            valueText(ok, rec.value("apogee_m"), o.apogee_m, Quantity::Length, LengthScale::Distance),
+            valueText(ok, rec.value("max_velocity_mps"), o.maxVelocity_mps, Quantity::Speed, LengthScale::Part),
+            valueText(ok, rec.value("time_to_apogee_s"), o.timeToApogee_s, Quantity::Time, LengthScale::Part),
+            valueText(ok, rec.value("optimum_delay_s"), o.optimumDelay_s, Quantity::Time, LengthScale::Part),
+            valueText(ok, rec.value("ground_hit_velocity_mps"), o.groundHitVelocity_mps, Quantity::Speed,
+                      LengthScale::Part),
         };
         for (int col = 0; col < ColumnCount; ++col) {
             auto* item = table_->item(r, col);
@@ -177,7 +183,7 @@ void SimulationsPage::refresh()
             f.setBold(r == d.activeSimulation);
             item->setFont(f);
         }
-        table_->item(r, StatusCol)->setToolTip(rec.error);
+        table_->item(r, StatusCol)->setToolTip(QString::fromStdString(rec.message));
         table_->item(r, StatusCol)->setForeground(status == tr("up to date") ? QColor(0x2e, 0x7d, 0x32)
                                                   : status == tr("not run")  ? palette().color(QPalette::Text)
                                                                              : QColor(0xe6, 0x51, 0x00));
@@ -213,25 +219,25 @@ bool SimulationsPage::run(const std::vector<int>& rows)
     std::vector<Job> jobs;
     for (int r : rows)
         if (r >= 0 && r < static_cast<int>(d.simulations.size()))
-            jobs.push_back({QString::fromStdString(d.simulations[static_cast<size_t>(r)].name), fingerprint(d, r),
-                            simulationDesign(d, r)});
+            jobs.push_back({d.simulations[static_cast<size_t>(r)].name, inputsDigest(d, r), simulationDesign(d, r)});
     if (jobs.empty())
         return false;
     watcher_.setFuture(QtConcurrent::run([jobs = std::move(jobs)] {
-        std::vector<std::pair<QString, Record>> out;
+        std::vector<std::pair<std::string, SavedFlightResults>> out;
         for (const Job& j : jobs) {
             const SimulationOutcome o = runSimulation(j.design, nullptr, nullptr, false);
-            Record r;
-            r.ran = o.ran;
-            r.ok = o.ran && o.result.ok();
-            r.error = o.ran && !o.result.ok() ? QString::fromStdString(o.result.failureMessage) : o.error;
-            r.fingerprint = j.fingerprint;
-            r.apogee_m = o.result.apogee_m;
-            r.maxVelocity_mps = o.result.maxVelocity_mps;
-            r.timeToApogee_s = o.result.timeToApogee_s;
-            r.optimumDelay_s = o.result.optimumDelay_s();
-            r.groundHit_mps = o.result.groundHitVelocity_mps;
-            out.emplace_back(j.name, r);
+            using S = SavedFlightResults::Status;
+            SavedFlightResults r;
+            r.status = !o.ran ? S::CouldNotRun : o.result.ok() ? S::Flown : S::Failed;
+            r.message = o.ran ? o.result.failureMessage : o.error.toStdString();
+            r.inputs = j.inputs;
+            // Every summary value the flight has (the motor's delays are not at hand here, so
+            // no recommended delay).
+            if (o.ran)
+                for (const FlightSummaryField& f : flightSummaryFields())
+                    if (const std::optional<double> v = f.value(o.result, {}); v && std::isfinite(*v))
+                        r.values.emplace_back(f.key, *v);
+            out.emplace_back(j.name, std::move(r));
         }
         return out;
     }));
@@ -243,9 +249,10 @@ void SimulationsPage::onFinished()
 {
     if (!watcher_.future().isValid() || watcher_.future().resultCount() == 0)
         return;
-    for (const auto& [name, rec] : watcher_.result())
-        records_[name] = rec;
+    const auto results = watcher_.result();
     watcher_.setFuture({});
+    for (const auto& [name, rec] : results)
+        doc_->setSimulationResults(name, rec);
     refresh();
     emit runFinished();
 }
@@ -269,7 +276,8 @@ void SimulationsPage::addCopyOfSelected()
     std::vector<SimulationCase> list = SetSimulationsCommand::currentList(doc_);
     const int row = selectedRow() >= 0 ? selectedRow() : doc_->design().activeSimulation;
     SimulationCase copy = list[static_cast<size_t>(row)];
-    copy.openRocket = {};  // OpenRocket never flew the copy
+    copy.openRocket = {};  // neither OpenRocket nor Loft flew the copy
+    copy.loft = {};
     for (int n = 2;; ++n) {
         std::string name = copy.name + " (" + std::to_string(n) + ")";
         bool taken = false;
@@ -323,10 +331,7 @@ bool SimulationsPage::renameRow(int row, const QString& name)
     const QString old = QString::fromStdString(list[static_cast<size_t>(row)].name);
     if (old.toStdString() == wanted)
         return true;
-    list[static_cast<size_t>(row)].name = wanted;
-    // The results stay with the simulation (they are keyed by name).
-    if (const auto it = records_.find(old); it != records_.end())
-        records_.insert(QString::fromStdString(wanted), it.value());
+    list[static_cast<size_t>(row)].name = wanted;  // its results go with it (SimulationCase::loft)
     doc_->undoStack()->push(new SetSimulationsCommand(doc_, list, doc_->design().activeSimulation,
                                                       tr("Rename simulation %1").arg(old)));
     return true;

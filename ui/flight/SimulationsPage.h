@@ -7,12 +7,12 @@
 // another active (double-click, or the button) is one undo step. Runs fly snapshots of the
 // simulations in a worker (QtConcurrent, habit 6); a result is "up to date" while the
 // simulation's inputs (rocket, motor, conditions, options) are those it was flown with, and
-// "outdated" after an edit that changes them. Results are kept per simulation name, for the
-// session (they are not written to the .loft file).
+// "outdated" after an edit that changes them. Results live in the design (SimulationCase::loft,
+// every summary value of sim/FlightSummaryFields.h with the digest of the inputs flown), so they
+// are saved in the .loft and shown again, up to date or outdated, after reopening.
 #include "DesignDocument.h"
 
 #include <QFutureWatcher>
-#include <QMap>
 #include <QWidget>
 
 #include <string>
@@ -55,21 +55,16 @@ public:
 
     // The inputs that decide simulation `index`'s flight, as text: equal texts fly equally.
     static std::string fingerprint(const Design& d, int index);
+    // The digest of fingerprint() saved with a result (SavedFlightResults::inputs): SHA-256, hex.
+    static std::string inputsDigest(const Design& d, int index);
 
 signals:
     void runFinished();
 
 private:
-    struct Record {
-        bool ran = false, ok = false;
-        QString error;
-        std::string fingerprint;
-        double apogee_m = 0, maxVelocity_mps = 0, timeToApogee_s = 0, optimumDelay_s = 0,
-               groundHit_mps = 0;
-    };
     struct Job {
-        QString name;
-        std::string fingerprint;
+        std::string name;
+        std::string inputs;
         Design design;
     };
     void refresh();
@@ -86,8 +81,7 @@ private:
     QPushButton* rename_;
     QPushButton* activate_;
     QLabel* note_;
-    QMap<QString, Record> records_;
-    QFutureWatcher<std::vector<std::pair<QString, Record>>> watcher_;
+    QFutureWatcher<std::vector<std::pair<std::string, SavedFlightResults>>> watcher_;
 };
 
 } // namespace loft::ui

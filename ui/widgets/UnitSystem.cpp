@@ -72,6 +72,8 @@ DisplayUnit UnitSystem::systemUnit(Quantity q, LengthScale scale) const
     case Quantity::SurfaceDensity:
         return metric ? DisplayUnit{QString::fromUtf8("g/m\u00b2"), 1000, 0, 1}
                       : DisplayUnit{QString::fromUtf8("oz/ft\u00b2"), kFoot * kFoot / kOunce, 0, 3};
+    case Quantity::LinearDensity:
+        return metric ? DisplayUnit{"g/m", 1000, 0, 2} : DisplayUnit{"oz/ft", kFoot / kOunce, 0, 4};
     case Quantity::Time: return {"s", 1, 0, 3};
     case Quantity::Speed:
         return metric ? DisplayUnit{"m/s", 1, 0, 2} : DisplayUnit{"ft/s", 1 / kFoot, 0, 1};
@@ -136,6 +138,9 @@ std::vector<DisplayUnit> UnitSystem::typedUnits(Quantity q)
     case Quantity::SurfaceDensity:
         return {u("g/m\u00b2", 1000), u("kg/m\u00b2", 1), u("oz/ft\u00b2", kFoot * kFoot / kOunce),
                 u("oz/yd\u00b2", 9 * kFoot * kFoot / kOunce)};
+    case Quantity::LinearDensity:
+        return {u("g/m", 1000), u("kg/m", 1), u("oz/ft", kFoot / kOunce), u("oz/yd", 3 * kFoot / kOunce),
+                u("lb/ft", kFoot / kPound)};
     case Quantity::Inertia:
         return {u("kg\u00b7m\u00b2", 1), u("g\u00b7cm\u00b2", 1e7), u("lb\u00b7in\u00b2", 1 / (kPound * kInch * kInch)),
                 u("oz\u00b7in\u00b2", 1 / (kOunce * kInch * kInch)), u("lb\u00b7ft\u00b2", 1 / (kPound * kFoot * kFoot))};
@@ -178,6 +183,7 @@ QString UnitSystem::quantityName(Quantity q)
     case Quantity::Angle: return tr("angle");
     case Quantity::Density: return tr("density");
     case Quantity::SurfaceDensity: return tr("surface density");
+    case Quantity::LinearDensity: return tr("linear density");
     case Quantity::Time: return tr("time");
     case Quantity::Speed: return tr("speed");
     case Quantity::Temperature: return tr("temperature");

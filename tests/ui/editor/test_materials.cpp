@@ -22,6 +22,17 @@
 using namespace loft;
 using namespace loft::ui;
 
+namespace {
+// The finless test rocket with a default parachute in its tube; returns the parachute's path.
+ComponentPath withParachute(DesignDocument& doc)
+{
+    Design d = uitest::finlessRocket();
+    d.rocket->child(0)->child(1)->addChild(std::make_unique<Parachute>());
+    doc.resetDesign(std::move(d), QString());
+    return pathOf(*doc.rocket().child(0)->child(1)->child(0));
+}
+} // namespace
+
 class TestMaterials : public QObject {
     Q_OBJECT
 private slots:
@@ -70,10 +81,7 @@ private slots:
     void parachuteGetsSurfaceMaterials()
     {
         DesignDocument doc;
-        Design d = uitest::finlessRocket();
-        d.rocket->child(0)->child(1)->addChild(std::make_unique<Parachute>());
-        doc.resetDesign(std::move(d), QString());
-        const ComponentPath chute = pathOf(*doc.rocket().child(0)->child(1)->child(0));
+        const ComponentPath chute = withParachute(doc);
         PropertyEditor editor(&doc);
         editor.setTarget(PropertyTarget::component(chute));
         QComboBox* combo = editor.materialCombo();
@@ -84,6 +92,48 @@ private slots:
         emit combo->activated(ripstop);
         QCOMPARE(doc.component(chute)->prop(Component::DensityP), 0.067);
         QCOMPARE(doc.component(chute)->materialName(), std::string("Ripstop nylon"));
+    }
+
+    void parachuteLinesGetLineMaterials()
+    {
+        // A parachute's shroud lines: their own "Line material" list above the line density;
+        // choosing "Tubular nylon (11 mm, 7/16 in)" (0.013 kg/m, model/Materials.h) sets the lines'
+        // material name and density in one undo step, the canopy's untouched. Mass by hand:
+        // pi/4 d^2 x 0.067 + count x length x 0.013 kg.
+        DesignDocument doc;
+        const ComponentPath chute = withParachute(doc);
+        PropertyEditor editor(&doc);
+        editor.setTarget(PropertyTarget::component(chute));
+        emit editor.materialCombo()->activated(editor.materialCombo()->findData(QString("Ripstop nylon")));
+        QComboBox* lines = editor.materialCombo("line_density");
+        QVERIFY(lines);
+        QVERIFY(lines != editor.materialCombo());
+        QCOMPARE(lines->objectName(), QString("line_material"));
+        QCOMPARE(lines->count(), int(materials(MaterialKind::Line).size()) + 1);
+        QCOMPARE(lines->currentIndex(), lines->count() - 1);  // the default 0.0023 kg/m is no listed line
+        const int tubular = lines->findData(QString("Tubular nylon (11 mm, 7/16 in)"));
+        QVERIFY(tubular >= 0);
+        QVERIFY(lines->itemText(tubular).contains(QString("13.00")));  // g/m, the metric display
+        emit lines->activated(tubular);
+        const Component* c = doc.component(chute);
+        QCOMPARE(c->prop(Parachute::LineDensity), 0.013);
+        QCOMPARE(c->materialName(Parachute::LineDensity), std::string("Tubular nylon (11 mm, 7/16 in)"));
+        QCOMPARE(c->materialName(), std::string("Ripstop nylon"));
+        QCOMPARE(c->prop(Component::DensityP), 0.067);
+        QCOMPARE(lines->currentIndex(), tubular);
+        const double dia = c->prop(Parachute::Diameter);
+        const double mass = M_PI / 4 * dia * dia * 0.067
+                            + c->prop(Parachute::LineCount) * c->prop(Parachute::LineLength) * 0.013;
+        QVERIFY(std::abs(c->computedMass().mass_kg - mass) < 1e-12);
+        auto* field = qobject_cast<QuantityField*>(editor.editorFor("line_density"));
+        QVERIFY(field);
+        QVERIFY(std::abs(field->value() - 0.013) < 1e-12);
+
+        doc.undoStack()->undo();
+        QCOMPARE(c->prop(Parachute::LineDensity), 0.0023);
+        QCOMPARE(c->materialName(Parachute::LineDensity), std::string());
+        QCOMPARE(c->materialName(), std::string("Ripstop nylon"));
+        QCOMPARE(lines->currentIndex(), lines->count() - 1);
     }
 
     void orkMaterialsAreRecognised()

@@ -2,7 +2,8 @@
 // Loft's; Run all flies each with its own motor (Loft's numbers equal core's flight of that
 // simulation, and are within the validation's 5 % of OpenRocket's stored apogee); status "up to
 // date" until an edit changes what a simulation flies, "outdated" after; New / Delete / Make
-// active are undo steps, and the active simulation's settings are the design's.
+// active are undo steps, and the active simulation's settings are the design's; the results are
+// saved in the .loft and shown again after reopening, outdated after an edit.
 // References: OpenRocket's stored results of "3D printable nose cone and fins.ork"
 // (../shared/openrocket/stored-results.csv), core's simulateFlight on the same simulation.
 #include "DesignDocument.h"
@@ -14,6 +15,10 @@
 #include "sim/FlightSetup.h"
 #include "sim/ResolvedDesign.h"
 #include "sim/FlightSimulator.h"
+#include "sim/FlightSummaryFields.h"
+
+#include <QSignalSpy>
+#include <QTemporaryDir>
 
 #include <QTableWidget>
 #include <QtTest>
@@ -74,6 +79,55 @@ private slots:
             QCOMPARE(page.statusText(r), r == active ? QString("outdated") : QString("up to date"));
         doc.undoStack()->undo();
         QCOMPARE(page.statusText(active), QString("up to date"));
+    }
+
+    void resultsAreSavedAndShownAfterReopening()
+    {
+        // The shipped L2 example flown, saved, reopened: its result is there, up to date, with
+        // the apogee core computes for it; an edit after reopening makes it outdated.
+        QTemporaryDir dir;
+        const QString path = dir.filePath("l2.loft");
+        double apogee = 0;
+        {
+            DesignDocument doc;
+            doc.open(QStringLiteral(LOFT_RESOURCES_DIR "/examples/l2-dual-deploy.loft"));
+            SimulationsPage page(&doc);
+            QSignalSpy done(&page, &SimulationsPage::runFinished);
+            QVERIFY(page.runAll());
+            QVERIFY(done.wait(60000));
+            QCOMPARE(page.statusText(0), QString("up to date"));
+            QVERIFY(doc.isModified());  // results not yet saved
+            const FlightResult core = simulateFlight(makeFlightSetup(resolveDesign(simulationDesign(doc.design(), 0))));
+            QVERIFY(core.ok());
+            apogee = core.apogee_m;
+            QCOMPARE(doc.design().simulations[0].loft.value("apogee_m"), apogee);
+            doc.save(path);
+        }
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        QVERIFY(text.contains("<loft status=\"flown\" inputs=\""));
+        QVERIFY(text.contains(" apogee_m=\""));
+
+        DesignDocument doc;
+        doc.open(path);
+        QVERIFY(!doc.isModified());
+        SimulationsPage page(&doc);
+        QCOMPARE(page.statusText(0), QString("up to date"));
+        const SavedFlightResults& saved = doc.design().simulations[0].loft;
+        QVERIFY(std::abs(saved.value("apogee_m") / apogee - 1) < 1e-14);  // 15 digits in the file
+        for (const FlightSummaryField& field : flightSummaryFields())
+            if (std::string(field.key) != "recommended_delay_s")
+                QVERIFY2(!std::isnan(saved.value(field.key)), field.key);
+        const QString expected = UnitSystem::instance().format(apogee, Quantity::Length, LengthScale::Distance);
+        QVERIFY(cell(page, 0, SimulationsPage::ApogeeCol).startsWith(expected));
+
+        doc.undoStack()->push(new SetPropertyCommand(&doc, PropertyTarget::conditions(), LaunchConditions::WindSpeed,
+                                                     false, 9));
+        QCOMPARE(page.statusText(0), QString("outdated"));
+        QVERIFY(cell(page, 0, SimulationsPage::ApogeeCol).startsWith(expected));  // still shown
+        doc.undoStack()->undo();
+        QCOMPARE(page.statusText(0), QString("up to date"));
     }
 
     void activateAddDeleteAreUndoSteps()
