@@ -55,13 +55,13 @@ int runSimulate(const std::vector<std::string>& argv, std::ostream& out, std::os
             w.field("failure", failureKey(result.failure));
             w.field("message", result.failureMessage);
         }
-        w.field("motor", setup.motor.id());
-        writeFlightSummaryFields(w, result, setup.motor.delays_s);
+        w.field("motor", setup.liftoffMotor().id());
+        writeFlightSummaryFields(w, result, setup.liftoffMotor().delays_s);
         w.endObject();
     } else if (result.ok()) {
-        out << "Motor: " << setup.motor.id() << " (" << setup.motor.impulseClass() << ", "
-            << setup.motor.totalImpulse_ns() << " Ns)\n";
-        printFlightSummaryTable(out, result, setup.motor.delays_s);
+        out << "Motor: " << setup.liftoffMotor().id() << " (" << setup.liftoffMotor().impulseClass() << ", "
+            << setup.liftoffMotor().totalImpulse_ns() << " Ns)\n";
+        printFlightSummaryTable(out, result, setup.liftoffMotor().delays_s);
     }
     if (!result.ok()) {
         err << "loft-cli simulate: the flight could not be simulated: " << result.failureMessage << "\n";

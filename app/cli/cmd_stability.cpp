@@ -42,9 +42,9 @@ int runStability(const std::vector<std::string>& argv, std::ostream& out, std::o
     std::string motorId;
     if (!design.motorRef.empty()) {
         const FlightSetup setup = makeFlightSetup(resolveDesign(design));
-        motorMass = motorMassAboutNose(setup.motor, setup.motorForeX_m, 0);
+        motorMass = setup.loadedMotorMass();
         motorPtr = &motorMass;
-        motorId = setup.motor.id();
+        motorId = setup.liftoffMotor().id();
     }
     StabilityReport s;
     try {

@@ -140,7 +140,7 @@ std::vector<std::string> motorFitProblems(const MotorMountInfo& mount, double mo
     return out;
 }
 
-MotorMountInfo findMotorMount(const Rocket& rocket)
+MotorMountInfo findMotorMount(const Component& rocket)
 {
     MotorMountInfo flagged, lastInner, lastBody;
     rocket.visit([&](const Component& c) {
@@ -164,7 +164,7 @@ MotorMountInfo findMotorMount(const Rocket& rocket)
     return lastBody;
 }
 
-std::vector<RecoveryInfo> recoveryDevices(const Rocket& rocket)
+std::vector<RecoveryInfo> recoveryDevices(const Component& rocket)
 {
     std::vector<RecoveryInfo> out;
     rocket.visit([&](const Component& c) {
@@ -173,7 +173,8 @@ std::vector<RecoveryInfo> recoveryDevices(const Rocket& rocket)
         const auto& r = static_cast<const RecoveryDevice&>(c);
         out.push_back({c.name(), r.cd() * r.referenceArea(), r.cd(), r.referenceArea(),
                        r.deployEvent(), r.deployDelay_s(), r.deployAltitude_m(),
-                       r.massProperties().mass_kg});
+                       r.massProperties().mass_kg, std::numeric_limits<double>::infinity(),
+                       std::numeric_limits<double>::infinity()});
     });
     return out;
 }

@@ -8,6 +8,7 @@
 #include "model/Rocket.h"
 #include "model/Shape.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -85,9 +86,10 @@ MotorMountInfo mountInfo(const Component& tube);
 // than the tube with its overhang (the motor would reach past the tube's fore end). Empty if it
 // fits or there is no mount.
 std::vector<std::string> motorFitProblems(const MotorMountInfo& mount, double motorDiameter_m, double motorLength_m);
-// The first component flagged as motor mount (depth first); else the aft-most inner tube or,
-// failing that, the aft-most body tube with its aft end as mount.
-MotorMountInfo findMotorMount(const Rocket& rocket);
+// The first component of the subtree `root` (the rocket, or one stage of it) flagged as motor
+// mount (depth first); else its aft-most inner tube or, failing that, its aft-most body tube
+// with its aft end as mount.
+MotorMountInfo findMotorMount(const Component& root);
 
 struct RecoveryInfo {
     std::string name;
@@ -97,7 +99,14 @@ struct RecoveryInfo {
     double delay_s = 0;
     double altitude_m = 0;   // above ground, for DeployEvent::Altitude
     double mass_kg = 0;
+    // Flight times of the events of the device's own stage, set by the flight set-up from its
+    // staging plan: its motor's ejection charge (DeployEvent::Ejection) and the stage's
+    // separation (DeployEvent::Separation; the delay is added). Infinite: never (no motor, a
+    // plugged one; the uppermost stage never separates).
+    double ejectionTime_s = std::numeric_limits<double>::infinity();
+    double separationTime_s = std::numeric_limits<double>::infinity();
 };
-std::vector<RecoveryInfo> recoveryDevices(const Rocket& rocket);
+// The recovery devices of the subtree `root` (the rocket, or one stage of it).
+std::vector<RecoveryInfo> recoveryDevices(const Component& root);
 
 } // namespace loft

@@ -8,9 +8,10 @@ std::vector<PropertySpec> recoverySpecs(double cd, double surfaceDensity, std::v
 {
     std::vector<PropertySpec> s{
         {"cd", "Drag coefficient", Quantity::Ratio, cd, 0, 5, true, {}, ""},
-        {"deploy_event", "Deploy at", Quantity::Choice, 0, 0, 2, false,
-         {"apogee", "altitude", "ejection"},
-         "apogee (+ delay); an altitude on the way down; or motor ejection charge"},
+        {"deploy_event", "Deploy at", Quantity::Choice, 0, 0, 3, false,
+         {"apogee", "altitude", "ejection", "separation"},
+         "apogee (+ delay); an altitude on the way down; the motor ejection charge of its "
+         "stage; or its stage's separation (+ delay)"},
         {"deploy_delay", "Deploy delay", Quantity::Time, 0, 0, 1000, false, {}, ""},
         {"deploy_altitude", "Deploy altitude", Quantity::Length, 200, 0, 1e5, false, {},
          "Above ground, on the way down (for deploy at altitude)"},

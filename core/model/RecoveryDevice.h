@@ -6,7 +6,8 @@
 
 namespace loft {
 
-enum class DeployEvent { Apogee = 0, Altitude, Ejection };
+// Separation: when the device's own stage separates from the stage above (+ delay).
+enum class DeployEvent { Apogee = 0, Altitude, Ejection, Separation };
 
 class RecoveryDevice : public Component {
 public:

@@ -2,9 +2,9 @@
 
 namespace loft {
 
-static const std::vector<PropertySpec>* assemblySpecs()
+static std::vector<PropertySpec> overrideSpecs()
 {
-    static const std::vector<PropertySpec> specs{
+    return {
         {"override_mass", "Override total mass", Quantity::Flag, 0, 0, 1, false, {}, ""},
         {"mass", "Total mass (no motor)", Quantity::Mass, 0, 0, 1e5, false, {},
          "Weighed mass without motor, used when override is on"},
@@ -16,11 +16,44 @@ static const std::vector<PropertySpec>* assemblySpecs()
         {"iyy", "Pitch inertia", Quantity::Inertia, 0, 0, 1e6, false, {},
          "About a transverse axis through the CG"},
     };
+}
+
+static const std::vector<PropertySpec>* rocketSpecs()
+{
+    static const std::vector<PropertySpec> specs = overrideSpecs();
     return &specs;
 }
 
-AssemblyOverrides::AssemblyOverrides(ComponentType t, std::string name)
-    : Component(t, assemblySpecs(), std::move(name))
+// The choice names are the file's (and OpenRocket's, but for "lower_" where OpenRocket says
+// "burnout" / "ejection" of the stage below).
+static const std::vector<PropertySpec>* stageSpecs()
+{
+    static const std::vector<PropertySpec> specs = [] {
+        std::vector<PropertySpec> s = overrideSpecs();
+        s.push_back({"separation_event", "Separates at", Quantity::Choice, 0, 0, 4, false,
+                     {"ejection", "burnout", "upper_ignition", "launch", "never"},
+                     "What separates this stage from the stage above: its own motor's ejection "
+                     "charge or burnout, the ignition of the stage above, launch, never"});
+        s.push_back({"separation_delay", "Separation delay", Quantity::Time, 0, 0, 1000, false, {},
+                     "Time from the separation event to the separation"});
+        s.push_back({"ignition_event", "Motor ignites at", Quantity::Choice, 0, 0, 4, false,
+                     {"automatic", "launch", "lower_burnout", "lower_ejection", "never"},
+                     "Automatic: at launch for the aft-most stage, at the ejection charge of "
+                     "the stage below for any other"});
+        s.push_back({"ignition_delay", "Ignition delay", Quantity::Time, 0, 0, 1000, false, {},
+                     "Time from the ignition event to the ignition"});
+        s.push_back({"motor_delay", "Motor ejection delay", Quantity::Time, 0, 0, 100, false, {},
+                     "From this stage's burnout to its ejection charge (stages above the "
+                     "aft-most; the aft-most stage's is the simulation's)"});
+        s.push_back({"motor_plugged", "Motor plugged", Quantity::Flag, 0, 0, 1, false, {},
+                     "The stage's motor has no ejection charge"});
+        return s;
+    }();
+    return &specs;
+}
+
+AssemblyOverrides::AssemblyOverrides(ComponentType t, const std::vector<PropertySpec>* specs, std::string name)
+    : Component(t, specs, std::move(name))
 {
 }
 
@@ -41,7 +74,15 @@ MassProperties AssemblyOverrides::applyOverrides(MassProperties m) const
     return m;
 }
 
-Stage::Stage() : AssemblyOverrides(ComponentType::Stage, "Sustainer") {}
+Stage::Stage() : AssemblyOverrides(ComponentType::Stage, stageSpecs(), "Sustainer") {}
+
+void Stage::copyExtraFrom(const Component& o)
+{
+    const auto& s = static_cast<const Stage&>(o);
+    motorRef = s.motorRef;
+    motorSettings = s.motorSettings;
+    motor = s.motor;
+}
 
 double Stage::length() const
 {
@@ -53,7 +94,7 @@ double Stage::length() const
     return end - absoluteX();
 }
 
-Rocket::Rocket() : AssemblyOverrides(ComponentType::Rocket, "Rocket") {}
+Rocket::Rocket() : AssemblyOverrides(ComponentType::Rocket, rocketSpecs(), "Rocket") {}
 
 double Rocket::length() const
 {

@@ -3,10 +3,14 @@
 // inertia of everything below them: flyers weigh and balance the built rocket, and those
 // measured numbers should win over the computed ones (RocketPy takes exactly these).
 #include "model/Component.h"
+#include "model/MotorSettings.h"
 
 #include <functional>
+#include <memory>
 
 namespace loft {
+
+class Motor;
 
 class AssemblyOverrides : public Component {
 public:
@@ -17,17 +21,52 @@ public:
     MassProperties massProperties() const override { return {}; }
 
 protected:
-    AssemblyOverrides(ComponentType t, std::string name);
+    AssemblyOverrides(ComponentType t, const std::vector<PropertySpec>* specs, std::string name);
 };
 
+// What lights a stage's motor (OpenRocket's ignition events). Automatic: at launch for the
+// aft-most stage, at the ejection charge of the stage below for any other.
+enum class IgnitionEvent { Automatic = 0, Launch, LowerBurnout, LowerEjection, Never };
+// What separates a stage from the stage above it (each stage but the uppermost).
+enum class SeparationEvent { Ejection = 0, Burnout, UpperIgnition, Launch, Never };
+
+// A stage: its parts, and how it fires and separates. The rocket's stages are its children, fore
+// (uppermost, the sustainer) to aft. The motor of the aft-most stage, the first to burn, is the
+// design's motor (Design::motorRef, motorSettings, SimulationOptions' motor_delay and
+// motor_plugged: what the simulations list switches); every stage above it names its own here
+// (motorRef, motorSettings, motor_delay, motor_plugged), flown in that stage's motor mount
+// (findMotorMount of the stage). A stage above with no motor flies unpowered. The aft-most
+// stage's own motor fields are not used (its ignition is launch).
 class Stage : public AssemblyOverrides {
 public:
+    enum Property { SeparationEventP = AssemblyOverrides::Count, SeparationDelayP, IgnitionEventP,
+                    IgnitionDelayP, MotorDelayP, MotorPluggedP, Count };
     Stage();
     double length() const override;  // sum of its body components
     bool isBodyComponent() const override { return false; }
 
+    SeparationEvent separationEvent() const
+    {
+        return static_cast<SeparationEvent>(static_cast<int>(prop(SeparationEventP)));
+    }
+    double separationDelay_s() const { return prop(SeparationDelayP); }
+    IgnitionEvent ignitionEvent() const
+    {
+        return static_cast<IgnitionEvent>(static_cast<int>(prop(IgnitionEventP)));
+    }
+    double ignitionDelay_s() const { return prop(IgnitionDelayP); }
+
+    // This stage's motor (stages above the aft-most only): a reference as Design::motorRef
+    // (empty: none), the design's numbers for it, and, when a reference cannot name it (an
+    // OpenRocket configuration's digest-matched curve), the exact curve (not written to .loft
+    // files; immutable, shared between copies).
+    std::string motorRef;
+    MotorSettings motorSettings;
+    std::shared_ptr<const Motor> motor;
+
 protected:
     std::unique_ptr<Component> cloneSelf() const override { return std::make_unique<Stage>(); }
+    void copyExtraFrom(const Component& o) override;
 };
 
 class Rocket : public AssemblyOverrides {

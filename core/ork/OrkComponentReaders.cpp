@@ -508,6 +508,8 @@ std::unique_ptr<Component> OrkRocketBuilder::recovery(const pugi::xml_node& e, b
         loftEvent = static_cast<int>(DeployEvent::Ejection);
         if (delay > 0)
             warn(dep, "the deployment delay after the ejection charge is not modelled (deploys at ejection)");
+    } else if (event == "separation") {
+        loftEvent = static_cast<int>(DeployEvent::Separation);
     } else {
         warn(dep, "deployment at '" + event + "' is not supported; Loft deploys it at apogee");
         loftEvent = static_cast<int>(DeployEvent::Apogee);

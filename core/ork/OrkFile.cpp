@@ -125,7 +125,48 @@ std::string formatDelay(const OrkMotorRef& r)
     return buf;
 }
 
-// The motors that burn from launch in the bottom stage, folded into one motor.
+// The Loft stage holding `c`, or null.
+Stage* stageOf(Component* c)
+{
+    while (c && c->type() != ComponentType::Stage)
+        c = c->parent();
+    return static_cast<Stage*>(c);
+}
+
+// An upper stage's single motor as that stage's own (Stage::motor), with its ignition rule and
+// ejection delay. False if it cannot be (a cluster, or no Loft stage holds the mount).
+bool assignStageMotor(const OrkXmlContext& ctx, const OrkMountedMotor& m, const Motor& motor)
+{
+    Stage* stage = stageOf(m.mount);
+    if (!stage || m.clusterCount > 1)
+        return false;
+    static const std::pair<const char*, IgnitionEvent> events[] = {
+        {"automatic", IgnitionEvent::Automatic}, {"launch", IgnitionEvent::Launch},
+        {"burnout", IgnitionEvent::LowerBurnout}, {"ejection", IgnitionEvent::LowerEjection},
+        {"never", IgnitionEvent::Never}};
+    IgnitionEvent e = IgnitionEvent::Automatic;
+    bool known = false;
+    for (const auto& [name, value] : events)
+        if (m.ignitionEvent == name) {
+            e = value;
+            known = true;
+        }
+    if (!known)
+        ctx.warn({}, "motor", "ignition at '" + m.ignitionEvent + "' is not supported; Loft lights the motor of stage '"
+                                  + stage->name() + "' automatically");
+    stage->motor = std::make_shared<const Motor>(motor);
+    stage->motorRef = motor.id();
+    PropertySet& p = stage->mutableProps();
+    p.set(Stage::IgnitionEventP, static_cast<int>(e));
+    p.set(Stage::IgnitionDelayP, std::clamp(m.ignitionDelay_s, 0.0, 1000.0));
+    p.set(Stage::MotorPluggedP, m.ref.delay_s ? 0.0 : 1.0);
+    p.set(Stage::MotorDelayP, m.ref.delay_s ? std::clamp(*m.ref.delay_s, 0.0, 100.0) : 0.0);
+    m.mount->mutableProps().set("motor_mount", 1);
+    return true;
+}
+
+// The motors that burn from launch in the bottom stage, folded into one motor; each upper
+// stage's motor goes to its stage.
 void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
 {
     const MotorLibrary& lib = MotorLibrary::bundled();
@@ -150,14 +191,16 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
         // "launch" lights a motor at launch in any stage, "automatic" only in the bottom stage
         // (above it "automatic" waits for the stage below, which needs staging).
         const bool atLaunch = m.ignitionEvent == "launch" || (m.ignitionEvent == "automatic" && m.stageNumber == bottom);
+        if (m.stageNumber != bottom && assignStageMotor(ctx, m, *match.motor))
+            continue;
         if (!atLaunch) {
             addUnfiredMotorMass(*m.mount, *match.motor, m.clusterCount);
             if (m.ignitionEvent == "never")
                 continue;
             if (m.stageNumber != bottom) {
-                f.notModelled.push_back("motor " + what + " of an upper stage: staging is not simulated");
+                f.notModelled.push_back("motor " + what + " of an upper stage: a cluster there is not fired");
                 ctx.warn({}, "motor", "motor " + what + " of stage " + std::to_string(m.stageNumber)
-                                          + " is carried but not fired (staging is not simulated yet)");
+                                          + " is carried but not fired (a cluster in an upper stage)");
             } else {
                 f.notModelled.push_back("motor " + what + " ignites at '" + m.ignitionEvent + "'");
                 ctx.warn({}, "motor", "motor " + what + " ignites at '" + m.ignitionEvent
@@ -246,12 +289,6 @@ OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, 
     f.design.sourcePath = path;
     f.activeStages = static_cast<int>(rocket.activeStageNumbers.size());
     f.notModelled = rocket.notModelled;
-    if (f.activeStages > 1) {
-        f.notModelled.push_back("staging is not simulated: " + std::to_string(f.activeStages)
-                                + " stages fly together on the bottom stage's motors");
-        ctx.warn(d.rocket, "stages", "staging is not simulated yet: the " + std::to_string(f.activeStages)
-                                         + " stages fly as one rigid body on the bottom stage's motors and never separate");
-    }
     if (sim) {
         applyOrkConditions(ctx, sim.child("conditions"), f.design);
         for (const std::string& x : f.stored.extensions) {

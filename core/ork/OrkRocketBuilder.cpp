@@ -222,6 +222,31 @@ void OrkRocketBuilder::readCommon(Component& c, const pugi::xml_node& e, bool po
 // ---------------------------------------------------------------------------------------------
 // Motors
 
+// OpenRocket's separation rule of a stage, the configuration's when it has its own.
+void OrkRocketBuilder::readSeparation(Stage& stage, const pugi::xml_node& se)
+{
+    pugi::xml_node rule = se;
+    for (const pugi::xml_node& sc : se.children("separationconfiguration"))
+        if (config_.id == sc.attribute("configid").value())
+            rule = sc;
+    const std::string event = OrkXmlContext::text(rule, "separationevent").value_or("upperignition");
+    static const std::pair<const char*, SeparationEvent> events[] = {
+        {"ejection", SeparationEvent::Ejection}, {"burnout", SeparationEvent::Burnout},
+        {"upperignition", SeparationEvent::UpperIgnition}, {"launch", SeparationEvent::Launch},
+        {"never", SeparationEvent::Never}};
+    SeparationEvent e = SeparationEvent::UpperIgnition;
+    bool known = false;
+    for (const auto& [name, value] : events)
+        if (event == name) {
+            e = value;
+            known = true;
+        }
+    if (!known)
+        warn(rule.child("separationevent"), "separation at '" + event + "' is not supported; Loft separates at the ignition of the stage above");
+    stage.mutableProps().set(Stage::SeparationEventP, static_cast<int>(e));
+    set(stage, "separation_delay", ctx_.number(rule, "separationdelay", 0), rule.child("separationdelay"));
+}
+
 void OrkRocketBuilder::readMotorMount(Component& tube, const pugi::xml_node& mm, int stageNumber, bool standIn, int cluster)
 {
     set(tube, "motor_overhang", ctx_.number(mm, "overhang", 0), mm.child("overhang"));
@@ -608,6 +633,7 @@ OrkRocket OrkRocketBuilder::build(const pugi::xml_node& rocketEl)
                      "positioned from the nose tip ('absolute') keep their offset from the new tip");
         auto stage = std::make_unique<Stage>();
         readCommon(*stage, se, false);
+        readSeparation(*stage, se);
         for (const pugi::xml_node& ch : se.children()) {
             const std::string n = ch.name();
             static const std::set<std::string> known{"separationevent", "separationaltitude",

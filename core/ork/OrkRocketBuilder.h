@@ -149,6 +149,7 @@ private:
     std::unique_ptr<Component> massComponent(const pugi::xml_node& e, bool shockCord);
     std::unique_ptr<Component> recovery(const pugi::xml_node& e, bool parachute);
     void readMotorMount(Component& tube, const pugi::xml_node& e, int stageNumber, bool standIn, int cluster);
+    void readSeparation(Stage& stage, const pugi::xml_node& stageElement);
     void addShoulder(Component& body, const pugi::xml_node& e, const char* prefix, bool fore,
                      double bodyThickness, bool filled);
 

@@ -177,8 +177,8 @@ void writeFlightDocument(pugi::xml_document& doc, const Design& design, const Fl
     writeReportDesign(root, design);
 
     pugi::xml_node motor = root.append_child("motor");
-    if (setup.hasMotor) {
-        const Motor& m = setup.motor;
+    if (setup.hasMotor()) {
+        const Motor& m = setup.liftoffMotor();
         setReportText(motor, "id", m.id());
         setReportText(motor, "class", m.impulseClass());
         setReportNumber(motor, "total_impulse_ns", m.totalImpulse_ns());
@@ -200,7 +200,7 @@ void writeFlightDocument(pugi::xml_document& doc, const Design& design, const Fl
     setReportNumber(rocket, "dry_cg_m", setup.dry.cg_m);
     setReportNumber(rocket, "dry_iyy_kgm2", setup.dry.iyy_kgm2);
     setReportNumber(rocket, "liftoff_mass_kg", setup.massAt(0).mass_kg);
-    setReportNumber(rocket, "motor_fore_x_m", setup.motorForeX_m);
+    setReportNumber(rocket, "motor_fore_x_m", setup.hasMotor() ? setup.motors.front().foreX_m : 0.0);
     setReportNumber(rocket, "rail_travel_m", setup.railTravel_m);
 
     const FlightPerturbation& p = setup.perturbation;
@@ -227,7 +227,7 @@ void writeFlightDocument(pugi::xml_document& doc, const Design& design, const Fl
         e.text() = formatLoftNumber(v).c_str();
     };
     for (const FlightSummaryField& f : flightSummaryFields())
-        if (const auto v = f.value(r, setup.motor.delays_s))
+        if (const auto v = f.value(r, setup.liftoffMotor().delays_s))
             value(f.key, f.unit, *v);
 
     pugi::xml_node events = flight.append_child("events");

@@ -28,17 +28,17 @@ FlightDynamics::FlightDynamics(const FlightSetup& setup) : s_(setup)
 {
     const double i = setup.railInclination_rad, az = setup.railAzimuth_rad;
     rail_ = Vec3(std::sin(i) * std::sin(az), std::sin(i) * std::cos(az), std::cos(i));
-    // Motor::massState holds the mass state from the end of the burn on; any time past it gives
-    // that state (one extra second clears the rounding of the burn-time scale).
-    const double spentTime = setup.hasMotor ? (setup.motor.burnTime_s() + 1) * setup.perturbation.burnTimeScale : 0;
-    spentMass_ = setup.massAt(spentTime);
+    // Motor::massState holds the mass state from the end of the burn on; any time past the last
+    // burnout gives that state (one extra second clears the rounding of the burn-time scale).
+    spentTime_ = setup.lastBurnoutTime();
+    spentMass_ = setup.massAt(spentTime_ + setup.perturbation.burnTimeScale);
     normalGravity_ = normalGravity(setup.latitude_deg);
 }
 
 MassProperties FlightDynamics::massAt(double t) const
 {
-    // The same test as the clamp in Motor::massState (time scaled as in FlightSetup::massAt).
-    if (!s_.hasMotor || t / s_.perturbation.burnTimeScale >= s_.motor.burnTime_s())
+    // Past every burnout nothing changes (the clamp in Motor::massState).
+    if (t >= spentTime_)
         return spentMass_;
     return s_.massAt(t);
 }

@@ -73,7 +73,8 @@ private:
     const FlightSetup& s_;
     Eigen::Vector3d rail_;
     double descentCdA_ = 0;
-    MassProperties spentMass_;  // the mass once the motor is spent
+    MassProperties spentMass_;  // the mass once every motor is spent
+    double spentTime_ = 0;      // from then on
     double normalGravity_ = 0;  // at the site's latitude
 };
 

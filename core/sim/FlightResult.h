@@ -8,8 +8,12 @@
 namespace loft {
 
 struct FlightEvent {
-    std::string type;   // "launch", "rail_exit", "burnout", "apogee", "deployment", "ground_hit"
-    std::string name;   // the recovery device for "deployment", else empty
+    // "launch", "rail_exit", "ignition", "burnout", "separation", "apogee", "deployment",
+    // "ground_hit"
+    std::string type;
+    // The recovery device for "deployment"; the stage for "ignition", "separation" and, in a
+    // staged flight, "burnout"; else empty.
+    std::string name;
     double time_s = 0;
     double altitude_m = 0;
     double velocity_mps = 0;  // speed at the event
@@ -57,6 +61,11 @@ struct FlightResult {
     {
         return timeToBallisticApogee_s > burnoutTime_s ? timeToBallisticApogee_s - burnoutTime_s : 0.0;
     }
+    // The branch: the uppermost stage's name for the flight from the pad (the main branch).
+    std::string branchName;
+    // Each part that separated, flown from its separation to the ground, in order of
+    // separation (their own branches empty: a part that separates again adds its parts here).
+    std::vector<FlightResult> branches;
     std::vector<DeploymentSummary> deployments;
     std::vector<FlightEvent> events;
     FlightTimeSeries series;

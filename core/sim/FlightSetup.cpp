@@ -1,6 +1,7 @@
 #include "sim/FlightSetup.h"
 
 #include "sim/MotorSetup.h"
+#include "sim/StagingPlan.h"
 #include "util/Angles.h"
 #include "util/InputError.h"
 
@@ -11,18 +12,21 @@ namespace loft {
 
 double FlightSetup::thrust(double t) const
 {
-    if (!hasMotor)
-        return 0;
     const double s = perturbation.burnTimeScale;
-    return perturbation.thrustScale / s * motor.thrust(t / s);
+    double f = 0;
+    for (const MountedMotor& m : motors)
+        if (t >= m.ignition_s)
+            f += perturbation.thrustScale / s * m.motor.thrust((t - m.ignition_s) / s);
+    return f;
 }
 
 MassProperties FlightSetup::massAt(double t) const
 {
-    MassProperties m = dry;
-    if (hasMotor)
-        m += motorMassAboutNose(motor, motorForeX_m, t / perturbation.burnTimeScale);
-    return m;
+    MassProperties mass = dry;
+    for (const MountedMotor& m : motors)
+        mass += motorMassAboutNose(m.motor, m.foreX_m,
+                                   t > m.ignition_s ? (t - m.ignition_s) / perturbation.burnTimeScale : 0.0);
+    return mass;
 }
 
 double FlightSetup::gravityAt(double altitudeMsl_m) const
@@ -30,9 +34,33 @@ double FlightSetup::gravityAt(double altitudeMsl_m) const
     return uniformGravity_mps2 > 0 ? uniformGravity_mps2 : gravity(altitudeMsl_m, latitude_deg);
 }
 
-double FlightSetup::burnoutTime() const
+const Motor& FlightSetup::liftoffMotor() const
 {
-    return hasMotor ? motor.burnTime_s() * perturbation.burnTimeScale : 0.0;
+    static const Motor none;
+    return motors.empty() ? none : motors.front().motor;
+}
+
+MassProperties FlightSetup::loadedMotorMass() const
+{
+    MassProperties mass;
+    for (const MountedMotor& m : motors)
+        mass += motorMassAboutNose(m.motor, m.foreX_m, 0);
+    return mass;
+}
+
+double FlightSetup::burnoutTime(size_t i) const
+{
+    const MountedMotor& m = motors[i];
+    return m.ignition_s + m.motor.burnTime_s() * perturbation.burnTimeScale;
+}
+
+double FlightSetup::lastBurnoutTime() const
+{
+    double last = 0;
+    for (size_t i = 0; i < motors.size(); ++i)
+        if (std::isfinite(motors[i].ignition_s))
+            last = std::max(last, burnoutTime(i));
+    return last;
 }
 
 std::optional<double> FlightSetup::userZeroLiftCd(double mach, bool motorBurning) const
@@ -99,45 +127,48 @@ void applyLaunchConditions(FlightSetup& s, const ResolvedDesign& resolved, const
 
 namespace {
 
-FlightSetup buildSetup(const ResolvedDesign& resolved, const FlightPerturbation& perturbation, Warnings* warnings)
+// The stages of `rocket`, fore to aft.
+std::vector<const Stage*> stagesOf(const Rocket& rocket)
+{
+    std::vector<const Stage*> out;
+    for (const auto& c : rocket.children())
+        if (c->type() == ComponentType::Stage)
+            out.push_back(static_cast<const Stage*>(c.get()));
+    return out;
+}
+
+// What every body of one flight shares: the design, its references, the perturbation, the
+// stages' motors and their plan.
+struct StagedDesign {
+    const ResolvedDesign& resolved;
+    const FlightPerturbation& perturbation;
+    Warnings* warnings;
+    std::vector<const Motor*> motors;      // per stage, null: none
+    std::vector<StageRules> rules;
+    std::vector<StageTimes> times;
+};
+
+// The rocket of stages first..last only: a copy whose positions start at stage `first`'s fore
+// end (a body's own frame).
+std::unique_ptr<Rocket> rocketOfStages(const Rocket& rocket, size_t first, size_t last)
+{
+    std::unique_ptr<Rocket> r = rocket.cloneRocket();
+    const size_t n = r->children().size();
+    for (size_t i = n; i-- > 0;)
+        if (i < first || i > last)
+            r->takeChild(i);
+    return r;
+}
+
+void applyOptions(FlightSetup& s, const ResolvedDesign& resolved)
 {
     const Design& design = resolved.design;
     const DesignReferences& refs = *resolved.refs;
-    FlightSetup s;
-    s.perturbation = perturbation;
-    const Rocket& rocket = *design.rocket;
-    s.geometry = buildGeometry(rocket);
-    s.dry = dryMass(rocket);
-    if (!(s.dry.mass_kg > 0))
-        throw InputError({design.sourcePath, 0, "rocket mass"}, "the rocket has no mass");
-
-    if (refs.motor) {
-        s.motor = *refs.motor;
-        s.hasMotor = true;
-    }
-    const MotorMountInfo mount = findMotorMount(rocket);
-    double nozzleRadius = 0;
-    if (s.hasMotor) {
-        if (!mount.found)
-            throw InputError({design.sourcePath, 0, "motor mount"}, "the rocket has no tube to hold the motor");
-        s.motorForeX_m = motorForeX(mount, s.motor);
-        nozzleRadius = 0.5 * s.motor.diameter_m;
-        if (warnings)
-            for (const std::string& msg : motorFitProblems(mount, s.motor.diameter_m, s.motor.length_m))
-                warnings->push_back({{design.sourcePath, 0, "motor mount"}, msg});
-    }
-    s.aero = std::make_shared<AeroModel>(s.geometry, nozzleRadius);
-    s.recovery = recoveryDevices(rocket);
-
-    applyLaunchConditions(s, resolved, design.conditions);
-
     const SimulationOptions& o = design.options;
     s.rtol = o.get(SimulationOptions::Rtol);
     s.maxStep_s = o.get(SimulationOptions::MaxStep);
     s.outputInterval_s = o.get(SimulationOptions::OutputInterval);
     s.maxTime_s = o.get(SimulationOptions::MaxTime);
-    s.motorDelay_s = o.get(SimulationOptions::MotorDelay);
-    s.motorPlugged = o.get(SimulationOptions::MotorPlugged) != 0;
     s.dragModel = static_cast<int>(o.get(SimulationOptions::DragModel));
     s.constantCd = o.get(SimulationOptions::ConstantCd);
     if (s.dragModel == SimulationOptions::DragTable) {
@@ -150,6 +181,108 @@ FlightSetup buildSetup(const ResolvedDesign& resolved, const FlightPerturbation&
         s.dragScalePowerOn = o.get(SimulationOptions::DragScalePowerOn);
         s.tableCdAsGiven = o.get(SimulationOptions::DragTableAoa) == SimulationOptions::TableAoaAsGiven;
     }
+}
+
+// The body of stages first..last, flying from time `from` on, with its next separation (and,
+// through it, every later body).
+std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, size_t first, size_t last, double from)
+{
+    const Design& design = sd.resolved.design;
+    const std::unique_ptr<Rocket> body = rocketOfStages(*design.rocket, first, last);
+    const std::vector<const Stage*> stages = stagesOf(*body);
+    auto s = std::make_shared<FlightSetup>();
+    s->perturbation = sd.perturbation;
+    s->branchName = stages.front()->name();
+    s->geometry = buildGeometry(*body);
+    s->dry = dryMass(*body);
+    if (!(s->dry.mass_kg > 0))
+        throw InputError({design.sourcePath, 0, "rocket mass"}, "the rocket has no mass");
+
+    double nozzleRadius = 0;
+    for (size_t k = stages.size(); k-- > 0;) {
+        const size_t i = first + k;
+        const Motor* motor = sd.motors[i];
+        if (!motor)
+            continue;
+        const MotorMountInfo mount = findMotorMount(*stages[k]);
+        if (!mount.found)
+            throw InputError({design.sourcePath, 0, "motor mount"},
+                             "stage '" + stages[k]->name() + "' has no tube to hold its motor");
+        MountedMotor m{*motor, motorForeX(mount, *motor), sd.times[i].ignition_s, stages[k]->name()};
+        if (i == last)
+            nozzleRadius = 0.5 * motor->diameter_m;
+        if (sd.warnings && first == 0 && last + 1 == sd.motors.size())
+            for (const std::string& msg : motorFitProblems(mount, motor->diameter_m, motor->length_m))
+                sd.warnings->push_back({{design.sourcePath, 0, "motor mount"}, msg});
+        s->motors.push_back(std::move(m));
+    }
+    s->aero = std::make_shared<AeroModel>(s->geometry, nozzleRadius);
+    for (size_t k = 0; k < stages.size(); ++k) {
+        const StageTimes& t = sd.times[first + k];
+        for (RecoveryInfo r : recoveryDevices(*stages[k])) {
+            r.ejectionTime_s = t.ejection_s;
+            r.separationTime_s = t.separation_s + r.delay_s;
+            s->recovery.push_back(r);
+        }
+    }
+    applyLaunchConditions(*s, sd.resolved, design.conditions);
+    applyOptions(*s, sd.resolved);
+
+    // The next separation: the earliest of the stages below the first still to come.
+    size_t next = 0;
+    for (size_t i = first + 1; i <= last; ++i)
+        if (sd.times[i].separation_s >= from && std::isfinite(sd.times[i].separation_s)
+            && (next == 0 || sd.times[i].separation_s < sd.times[next].separation_s))
+            next = i;
+    if (next > 0) {
+        auto sep = std::make_shared<StageSeparation>();
+        sep->time_s = sd.times[next].separation_s;
+        sep->stage = stages[next - first]->name();
+        sep->upper = buildBody(sd, first, next - 1, sep->time_s);
+        sep->separated = buildBody(sd, next, last, sep->time_s);
+        s->nextSeparation = sep;
+    }
+    return s;
+}
+
+FlightSetup buildSetup(const ResolvedDesign& resolved, const FlightPerturbation& perturbation, Warnings* warnings)
+{
+    const Design& design = resolved.design;
+    const DesignReferences& refs = *resolved.refs;
+    const std::vector<const Stage*> stages = stagesOf(*design.rocket);
+    if (stages.empty())
+        throw InputError({design.sourcePath, 0, "stages"}, "the rocket has no stage");
+    StagedDesign sd{resolved, perturbation, warnings, {}, {}, {}};
+    const SimulationOptions& o = design.options;
+    for (size_t i = 0; i < stages.size(); ++i) {
+        const bool bottom = i + 1 == stages.size();
+        const Motor* m = nullptr;
+        if (bottom)
+            m = refs.motor ? &*refs.motor : nullptr;
+        else if (i < refs.stageMotors.size() && refs.stageMotors[i])
+            m = &*refs.stageMotors[i];
+        sd.motors.push_back(m);
+        const Stage& st = *stages[i];
+        StageRules r;
+        r.ignition = bottom ? static_cast<int>(IgnitionEvent::Launch) : static_cast<int>(st.ignitionEvent());
+        r.ignitionDelay_s = bottom ? 0.0 : st.ignitionDelay_s();
+        r.separation = static_cast<int>(st.separationEvent());
+        r.separationDelay_s = st.separationDelay_s();
+        r.hasMotor = m != nullptr;
+        r.burnTime_s = m ? m->burnTime_s() * perturbation.burnTimeScale : 0.0;
+        const bool plugged = bottom ? o.get(SimulationOptions::MotorPlugged) != 0
+                                    : st.prop(Stage::MotorPluggedP) != 0;
+        r.hasEjection = m && !plugged;
+        r.ejectionDelay_s = bottom ? o.get(SimulationOptions::MotorDelay) : st.prop(Stage::MotorDelayP);
+        sd.rules.push_back(r);
+    }
+    sd.times = planStaging(sd.rules);
+    if (warnings)
+        for (size_t i = 1; i < stages.size(); ++i)
+            if (sd.times[i].separation_s == 0.0)
+                warnings->push_back({{design.sourcePath, 0, "stages"},
+                                     "stage '" + stages[i]->name() + "' separates at launch, on the rail"});
+    FlightSetup s = *buildBody(sd, 0, stages.size() - 1, 0.0);
     return s;
 }
 

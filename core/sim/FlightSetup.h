@@ -12,6 +12,7 @@
 #include "sim/ResolvedDesign.h"
 
 #include <memory>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,13 +29,39 @@ struct FlightPerturbation {
     double chuteCdScale = 1;
 };
 
+// One motor of the body a FlightSetup flies, in its stage's mount.
+struct MountedMotor {
+    Motor motor;
+    double foreX_m = 0;            // fore end of the motor from the body's nose tip
+    // Flight time of its ignition (the staging plan's, burn-time scale applied); infinite: it
+    // never ignites in this flight and is carried at its loaded mass.
+    double ignition_s = 0;
+    std::string stage;             // the stage it belongs to
+    bool fires() const { return std::isfinite(ignition_s) && motor.totalImpulse_ns() > 0; }
+};
+
+struct FlightSetup;
+
+// The next separation of a body's stages: at time_s the stage `stage` and everything below it
+// (`separated`) leave the stack, and `upper` flies on. Both are complete set-ups of their own
+// (geometry, mass, aerodynamics, motors, recovery devices) in their own frame (x from their own
+// fore end); each may hold its own next separation.
+struct StageSeparation {
+    double time_s = 0;
+    std::string stage;
+    std::shared_ptr<const FlightSetup> upper, separated;
+};
+
 struct FlightSetup {
+    // The branch this set-up flies: the uppermost stage's name for the stack that leaves the
+    // pad (the main branch), the separated stage's for one that separated.
+    std::string branchName;
     RocketGeometry geometry;
     std::shared_ptr<const AeroModel> aero;
     MassProperties dry;            // about the nose tip
-    Motor motor;
-    bool hasMotor = false;
-    double motorForeX_m = 0;       // fore end of the motor from the nose tip
+    // The motors of this body's stages, aft-most stage first; empty: none.
+    std::vector<MountedMotor> motors;
+    std::shared_ptr<const StageSeparation> nextSeparation;  // null: none
     std::vector<RecoveryInfo> recovery;
     Atmosphere atmosphere = Atmosphere::standard();
     WindModel wind = WindModel::none();
@@ -50,8 +77,6 @@ struct FlightSetup {
     double maxStep_s = 0.1;
     double outputInterval_s = 0.05;
     double maxTime_s = 3600;
-    double motorDelay_s = 0;
-    bool motorPlugged = false;     // no ejection charge: devices set to deploy at ejection never do
     int dragModel = SimulationOptions::DragBuildUp;
     double constantCd = 0.5;
     std::optional<DragTable> dragPowerOff, dragPowerOn;
@@ -64,11 +89,21 @@ struct FlightSetup {
 
     double gravityAt(double altitudeMsl_m) const;
 
-    // Thrust at time t including the perturbation, N.
+    bool hasMotor() const { return !motors.empty(); }
+    // The motor that lifts the rocket off: the aft-most stage's (the design's motor); an empty
+    // motor if there is none.
+    const Motor& liftoffMotor() const;
+    // Every motor at its loaded mass (before any ignition), about the nose tip.
+    MassProperties loadedMotorMass() const;
+    // Thrust at time t including the perturbation, N (every burning motor).
     double thrust(double t) const;
-    // Whole-rocket mass properties at time t (dry + motor), CG from the nose tip.
+    // Whole-body mass properties at time t (dry + motors), CG from the nose tip.
     MassProperties massAt(double t) const;
-    double burnoutTime() const;
+    // Flight time of motor i's burnout (ignition + burn time, scaled); infinite if it never fires.
+    double burnoutTime(size_t i) const;
+    // The last burnout of the motors that fire (0 if none): from then on mass and thrust are
+    // constant.
+    double lastBurnoutTime() const;
     // The zero-lift C_D the user set instead of the build-up (the constant or the power-off /
     // power-on table at this Mach times the table's scale, before the perturbation's drag
     // scale); nullopt for the build-up.
@@ -76,7 +111,9 @@ struct FlightSetup {
 };
 
 // Builds the snapshot from a design and its references (resolveDesign) with `perturbation`;
-// opens no file. Throws InputError for anything the user must fix (bad geometry, no motor mount,
+// opens no file. A rocket of several stages gets its staging plan (core/sim/StagingPlan.h): each
+// stage's ignition and separation times, and the set-ups of the stack after each separation and
+// of each separated part (FlightSetup::nextSeparation). Throws InputError for anything the user must fix (bad geometry, no motor mount,
 // a drag model or atmosphere table the references do not hold). Motor-fit warnings go to
 // `warnings`.
 FlightSetup makeFlightSetup(const ResolvedDesign& design, const FlightPerturbation& perturbation = {},

@@ -131,7 +131,11 @@ MassProperties motorMassAboutNose(const Motor& motor, double foreX_m, double t)
 
 Motor applyMotorSettings(Motor m, const Design& design)
 {
-    const MotorSettings& s = design.motorSettings;
+    return applyMotorSettings(std::move(m), design.motorSettings, design);
+}
+
+Motor applyMotorSettings(Motor m, const MotorSettings& s, const Design& design)
+{
     const std::string& file = design.sourcePath;
     if (s.empty())
         return m;

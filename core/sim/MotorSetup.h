@@ -22,6 +22,9 @@
 namespace loft {
 
 Motor applyMotorSettings(Motor motor, const Design& design);
+// The same with another set of numbers (an upper stage's, Stage::motorSettings); `design` gives
+// the file for errors and relative paths.
+Motor applyMotorSettings(Motor motor, const MotorSettings& settings, const Design& design);
 
 // Where a motor sits and what it weighs there, the one home of both for the flight, the
 // stability panel and `loft-cli stability`: its aft end at the mount's aft end (overhang

@@ -24,6 +24,16 @@ DesignReferences readReferences(const Design& design, const Motor* motor, Warnin
 {
     DesignReferences r;
     r.motor = motor ? std::optional<Motor>(*motor) : resolveDesignMotor(design);
+    const auto& stages = design.rocket->children();
+    for (size_t i = 0; i + 1 < stages.size(); ++i) {
+        const auto* st = dynamic_cast<const Stage*>(stages[i].get());
+        std::optional<Motor> m;
+        if (st && st->motor)
+            m = applyMotorSettings(*st->motor, st->motorSettings, design);
+        else if (st && !st->motorRef.empty())
+            m = applyMotorSettings(resolveMotorReference(st->motorRef, design.sourcePath), st->motorSettings, design);
+        r.stageMotors.push_back(std::move(m));
+    }
 
     if (!design.conditions.atmosphereTable.empty())
         r.atmosphereTable = Atmosphere::fromTable(design.resolvePath(design.conditions.atmosphereTable), warnings);

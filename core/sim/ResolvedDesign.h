@@ -21,11 +21,16 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace loft {
 
 struct DesignReferences {
     std::optional<Motor> motor;                          // nullopt: the design names no motor
+    // The motor of each stage above the aft-most (Stage::motorRef / motor, its settings
+    // applied), by stage index from the top; nullopt where the stage has none. Empty for a
+    // one-stage rocket.
+    std::vector<std::optional<Motor>> stageMotors;
     std::optional<DragTable> dragPowerOff, dragPowerOn;  // read for the table drag model only
     std::optional<Atmosphere> atmosphereTable;           // read when the conditions name one
 };

@@ -405,7 +405,7 @@ FlightRun fly(const FlightFacts& f)
 
         Warnings w;  // the teams' tables warn about their repeated rows and short Mach ranges
         const FlightSetup setup = makeFlightSetup(resolveDesign(d, nullptr, &w), {}, &w);
-        run.prop = setup.motor.propellantMass_kg;
+        run.prop = setup.liftoffMotor().propellantMass_kg;
         run.launchMass = setup.massAt(0).mass_kg;
         run.isaDensity = setup.atmosphere.at(setup.siteElevation_m).density_kgm3;
 

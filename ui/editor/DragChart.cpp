@@ -67,7 +67,7 @@ void DragChart::refresh()
     try {
         const FlightSetup setup = makeFlightSetup(resolveDesign(doc_->design()));
         off = dragCurve(setup, kMachMax, kMachStep, false);
-        if (setup.hasMotor)
+        if (setup.hasMotor())
             on = dragCurve(setup, kMachMax, kMachStep, true);
     } catch (const std::exception& e) {
         chart->setTitle(tr("No drag curve: %1").arg(QString::fromStdString(e.what())));

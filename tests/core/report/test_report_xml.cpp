@@ -72,7 +72,7 @@ private slots:
         LOFT_COMPARE_REL(r.number("flight/summary/value[landing_east_m]"), f.result.landingEast_m, 1e-14);
         LOFT_COMPARE_REL(r.number("flight/summary/value[flight_time_s]"), f.result.flightTime_s, 1e-14);
         LOFT_COMPARE_REL(r.number("flight/summary/value[rail_exit_velocity_mps]"), f.result.railExitVelocity_mps, 1e-14);
-        LOFT_COMPARE_REL(r.number("motor@total_impulse_ns"), f.setup.motor.totalImpulse_ns(), 1e-14);
+        LOFT_COMPARE_REL(r.number("motor@total_impulse_ns"), f.setup.liftoffMotor().totalImpulse_ns(), 1e-14);
         LOFT_COMPARE_REL(r.number("rocket@dry_mass_kg"), f.setup.dry.mass_kg, 1e-14);
         QCOMPARE(r.texts.at("flight@ok"), std::string("true"));
         QCOMPARE(r.texts.at("flight/events/event[0]@type"), std::string("launch"));

@@ -70,7 +70,7 @@ private slots:
         QCOMPARE(q(shown->designation), QString("D13W"));
         QCOMPARE(q(resolveDesign(d).refs->motor->id()), q(shown->id()));
         const FlightSetup s = makeFlightSetup(resolveDesign(d));
-        QCOMPARE(q(s.motor.id()), q(shown->id()));
+        QCOMPARE(q(s.liftoffMotor().id()), q(shown->id()));
     }
 
     // A motor file in the current folder but not beside the design is not found: the error
