@@ -8,6 +8,20 @@
 
 namespace loft::cli {
 
+namespace {
+void writeEvents(JsonWriter& w, const std::vector<FlightEvent>& events)
+{
+    w.objectArray("events", events, [&](const FlightEvent& e) {
+        w.field("type", e.type);
+        if (!e.name.empty())
+            w.field("name", e.name);
+        w.field("time_s", e.time_s);
+        w.field("altitude_m", e.altitude_m);
+        w.field("velocity_mps", e.velocity_mps);
+    });
+}
+} // namespace
+
 void writeFlightSummaryFields(JsonWriter& w, const FlightResult& r, const std::vector<double>& delays_s)
 {
     for (const FlightSummaryField& f : flightSummaryFields())
@@ -21,13 +35,22 @@ void writeFlightSummaryFields(JsonWriter& w, const FlightResult& r, const std::v
         w.field("velocity_mps", d.velocity_mps);
         w.field("descent_rate_mps", d.descentRate_mps);
     });
-    w.objectArray("events", r.events, [&](const FlightEvent& e) {
-        w.field("type", e.type);
-        if (!e.name.empty())
-            w.field("name", e.name);
-        w.field("time_s", e.time_s);
-        w.field("altitude_m", e.altitude_m);
-        w.field("velocity_mps", e.velocity_mps);
+    writeEvents(w, r.events);
+    // Every branch of the flight, the main one (the uppermost stage, whose values the keys
+    // above give) first, then each separated part in order of separation.
+    std::vector<const FlightResult*> branches{&r};
+    for (const FlightResult& b : r.branches)
+        branches.push_back(&b);
+    w.objectArray("branches", branches, [&](const FlightResult* b) {
+        w.field("name", b->branchName);
+        w.field("apogee_m", b->apogee_m);
+        w.field("time_to_apogee_s", b->timeToApogee_s);
+        w.field("max_velocity_mps", b->maxVelocity_mps);
+        w.field("landing_east_m", b->landingEast_m);
+        w.field("landing_north_m", b->landingNorth_m);
+        w.field("ground_hit_velocity_mps", b->groundHitVelocity_mps);
+        w.field("flight_time_s", b->flightTime_s);
+        writeEvents(w, b->events);
     });
 }
 
@@ -80,6 +103,12 @@ void printFlightSummaryTable(std::ostream& out, const FlightResult& r, const std
     row("Landing north", r.landingNorth_m, "m", "%10.1f");
     row("Drift", r.drift_m, "m", "%10.1f");
     row("Flight time", r.flightTime_s, "s");
+    for (const FlightResult& b : r.branches) {
+        std::snprintf(line, sizeof line, "  Branch %-20s apogee %.1f m at %.2f s; lands %.1f m east, %.1f m north at %.1f m/s, %.2f s\n",
+                      b.branchName.c_str(), b.apogee_m, b.timeToApogee_s, b.landingEast_m, b.landingNorth_m,
+                      b.groundHitVelocity_mps, b.flightTime_s);
+        out << line;
+    }
     out << "\nEvents\n";
     for (const auto& e : r.events) {
         std::snprintf(line, sizeof line, "  %8.3f s  %-12s %-18s %9.1f m  %7.1f m/s\n", e.time_s,

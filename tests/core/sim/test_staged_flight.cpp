@@ -1,0 +1,145 @@
+// A two-stage rocket whose stages are identical tubes, drag-free under uniform gravity: the
+// sustainer's burnout speed is the sum of the two stages' rocket-equation gains (Tsiolkovsky
+// with gravity, stage by stage), and the separated booster coasts ballistically to its own top.
+// Also the staging plan's times from the stages' rules.
+#include "NearCompare.h"
+#include "TestRockets.h"
+#include "sim/FlightSimulator.h"
+#include "sim/StagingPlan.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace loft;
+
+namespace {
+
+constexpr double kG = 9.80665;
+
+// A stage of one 0.5 m tube (its own motor mount).
+std::unique_ptr<Stage> tubeStage(const std::string& name)
+{
+    auto stage = std::make_unique<Stage>();
+    stage->setName(name);
+    auto tube = std::make_unique<BodyTube>();
+    tube->setProperty(BodyTube::Length, 0.5);
+    tube->setProperty(BodyTube::OuterRadius, 0.027);
+    tube->setProperty(BodyTube::Thickness, 0.0015);
+    tube->setProperty(BodyTube::MotorMount, 1);
+    stage->addChild(std::move(tube));
+    return stage;
+}
+
+// Every body of the flight drag-free under uniform gravity (the set-ups a separation leads to as
+// well; a design's constant C_D must be positive, so it is set on the set-ups).
+void uniformGravity(FlightSetup& s)
+{
+    s.uniformGravity_mps2 = kG;
+    s.dragModel = SimulationOptions::DragConstant;
+    s.constantCd = 0;
+    if (!s.nextSeparation)
+        return;
+    auto sep = std::make_shared<StageSeparation>(*s.nextSeparation);
+    auto upper = std::make_shared<FlightSetup>(*sep->upper);
+    auto separated = std::make_shared<FlightSetup>(*sep->separated);
+    uniformGravity(*upper);
+    uniformGravity(*separated);
+    sep->upper = upper;
+    sep->separated = separated;
+    s.nextSeparation = sep;
+}
+
+const FlightEvent* findEvent(const FlightResult& r, const std::string& type, int nth = 0)
+{
+    for (const auto& e : r.events)
+        if (e.type == type && nth-- == 0)
+            return &e;
+    return nullptr;
+}
+
+} // namespace
+
+class TestStagedFlight : public QObject {
+    Q_OBJECT
+private slots:
+    void burnoutVelocityIsTheSumOfTheStages()
+    {
+        const double T = 300, tb = 1.5, mp = 0.12, mMotor = 0.3;
+        const Motor motor = test::constantThrustMotor(T, tb, mp, mMotor);
+        Design d;
+        d.rocket->takeChild(0);
+        d.rocket->addChild(tubeStage("Sustainer"));
+        Component& booster = d.rocket->addChild(tubeStage("Booster"));
+        auto& sustainer = static_cast<Stage&>(*d.rocket->child(0));
+        sustainer.motor = std::make_shared<const Motor>(motor);
+        sustainer.mutableProps().set(Stage::IgnitionEventP, static_cast<int>(IgnitionEvent::LowerBurnout));
+        sustainer.mutableProps().set(Stage::MotorPluggedP, 1);
+        booster.mutableProps().set(Stage::SeparationEventP, static_cast<int>(SeparationEvent::Burnout));
+        d.options.props.set(SimulationOptions::MotorPlugged, 1);
+        d.options.props.set(SimulationOptions::Rtol, 1e-11);
+        d.conditions.props.set(LaunchConditions::RailLength, 1.0);
+        FlightPerturbation noLift;
+        noLift.cnaScale = 0;
+        FlightSetup s = makeFlightSetup(resolveDesign(d, &motor), noLift);
+        uniformGravity(s);
+        QVERIFY(s.nextSeparation);
+        const FlightSetup& upper = *s.nextSeparation->upper;
+        const FlightSetup& dropped = *s.nextSeparation->separated;
+        QCOMPARE(s.nextSeparation->time_s, tb);
+        // Mass is conserved at the separation (both motors, the booster's spent).
+        LOFT_COMPARE_REL(upper.massAt(tb).mass_kg + dropped.massAt(tb).mass_kg, s.massAt(tb).mass_kg, 1e-12);
+
+        const FlightResult r = simulateFlight(s);
+        QVERIFY2(r.ok(), r.failureMessage.c_str());
+        QCOMPARE(r.branches.size(), size_t(1));
+        QCOMPARE(r.branchName, std::string("Sustainer"));
+        QCOMPARE(r.branches[0].branchName, std::string("Booster"));
+
+        // Stage by stage, constant mass flow mdot = mp / tb and exhaust speed ve = T / mdot:
+        //   dv_k = ve ln(m0_k / (m0_k - mp)) - g tb
+        const double mdot = mp / tb, ve = T / mdot;
+        const double m01 = s.massAt(0).mass_kg, m02 = upper.massAt(tb).mass_kg;
+        const double v1 = ve * std::log(m01 / (m01 - mp)) - kG * tb;
+        const double v2 = v1 + ve * std::log(m02 / (m02 - mp)) - kG * tb;
+        const double z1 = ve * (tb * std::log(m01) + ((m01 - mp) * std::log(m01 - mp) - (m01 - mp)
+                                                      - m01 * std::log(m01) + m01) / mdot)
+                          - 0.5 * kG * tb * tb;
+        const FlightEvent* sep = findEvent(r, "separation");
+        const FlightEvent* ign = findEvent(r, "ignition");
+        const FlightEvent* bo2 = findEvent(r, "burnout", 1);
+        QVERIFY(sep && ign && bo2);
+        QCOMPARE(sep->name, std::string("Booster"));
+        QCOMPARE(ign->name, std::string("Sustainer"));
+        LOFT_COMPARE_REL(sep->velocity_mps, v1, 1e-6);
+        LOFT_COMPARE_REL(bo2->time_s, 2 * tb, 1e-9);
+        LOFT_COMPARE_REL(bo2->velocity_mps, v2, 1e-6);
+        // The booster coasts from (z1, v1) to z1 + v1^2 / 2g.
+        LOFT_COMPARE_REL(r.branches[0].apogee_m, z1 + v1 * v1 / (2 * kG), 1e-6);
+        LOFT_COMPARE_REL(r.branches[0].timeToApogee_s, tb + v1 / kG, 1e-6);
+    }
+
+    void planFollowsTheRules()
+    {
+        // Booster (aft): burns 0..2 s, ejection 3 s later, separates at its burnout + 0.5 s.
+        // Sustainer: automatic = the booster's ejection (5 s) + 1 s delay.
+        StageRules sustainer{static_cast<int>(IgnitionEvent::Automatic), 1.0, 0, 0, true, 3.0, true, 4.0};
+        StageRules booster{0, 0, static_cast<int>(SeparationEvent::Burnout), 0.5, true, 2.0, true, 3.0};
+        std::vector<StageTimes> t = planStaging({sustainer, booster});
+        QCOMPARE(t[1].ignition_s, 0.0);
+        QCOMPARE(t[1].separation_s, 2.5);
+        // The booster left at 2.5 s: its ejection at 5 s is not seen by the sustainer.
+        QVERIFY(std::isinf(t[0].ignition_s));
+        // Separating at the ignition of the stage above instead: it is seen.
+        booster.separation = static_cast<int>(SeparationEvent::UpperIgnition);
+        t = planStaging({sustainer, booster});
+        QCOMPARE(t[0].ignition_s, 6.0);
+        QCOMPARE(t[1].separation_s, 6.5);
+        QCOMPARE(t[0].burnout_s, 9.0);
+        QCOMPARE(t[0].ejection_s, 13.0);
+        QVERIFY(std::isinf(t[0].separation_s));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestStagedFlight)
+#include "test_staged_flight.moc"
