@@ -1,6 +1,7 @@
 #include "io/LoftComponents.h"
 
 #include "util/LoftNumbers.h"
+#include "io/LoftMotor.h"
 #include "io/LoftProperties.h"
 #include "model/BodyTube.h"
 #include "model/FinSet.h"
@@ -128,6 +129,11 @@ void writeLoftComponent(pugi::xml_node parent, const Component& c)
         e.append_child("comment").text() = r.comment.c_str();
     }
     writeLoftProperties(e, c.props());
+    if (c.type() == ComponentType::Stage) {
+        const auto& st = static_cast<const Stage&>(c);
+        if (!st.motorRef.empty() || !st.motorSettings.empty())
+            writeLoftMotor(e, st.motorRef, st.motorSettings);
+    }
     if (c.type() == ComponentType::FreeformFinSet)
         writePointList(e, kFinPoints, static_cast<const FreeformFinSet&>(c).planformPoints());
     if (const auto* f = dynamic_cast<const FinSet*>(&c); f && !f->liftSlopeTable().empty())
@@ -181,6 +187,14 @@ std::unique_ptr<Component> readLoftComponent(const LoftXmlContext& ctx, const pu
             seen = true;
             auto& r = static_cast<Rocket&>(*c);
             (name == "designer" ? r.designer : r.comment) = ch.child_value();
+            continue;
+        }
+        if (type == ComponentType::Stage && name == "motor") {
+            auto& st = static_cast<Stage&>(*c);
+            if (!st.motorRef.empty() || !st.motorSettings.empty())
+                ctx.warn(ch, owner + "/motor", "given twice; the last value is used");
+            st.motorSettings = MotorSettings();
+            readLoftMotor(ctx, ch, st.motorRef, st.motorSettings);
             continue;
         }
         if (type == ComponentType::FreeformFinSet && name == "points") {

@@ -24,7 +24,7 @@ namespace loft {
 namespace {
 
 const char* const kHeaderComment =
-    " Loft design, format version 1. Units: SI (m, kg, s, K, Pa), angles in degrees;"
+    " Loft design, format version 2. Units: SI (m, kg, s, K, Pa), angles in degrees;"
     " sigma=\"...\" is a standard deviation for Monte Carlo. See docs/design-format.md. ";
 
 struct StringWriter : pugi::xml_writer {

@@ -31,7 +31,7 @@
 namespace loft {
 
 // The format version this code writes and the newest it reads.
-constexpr int kLoftFormatVersion = 1;
+constexpr int kLoftFormatVersion = 2;
 
 // Reads a .loft file; Design::sourcePath is set to `path` (relative table paths resolve
 // against its folder). Warnings are appended to `warnings` when it is given (else dropped).

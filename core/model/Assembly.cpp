@@ -174,7 +174,7 @@ std::vector<RecoveryInfo> recoveryDevices(const Component& rocket)
         out.push_back({c.name(), r.cd() * r.referenceArea(), r.cd(), r.referenceArea(),
                        r.deployEvent(), r.deployDelay_s(), r.deployAltitude_m(),
                        r.massProperties().mass_kg, std::numeric_limits<double>::infinity(),
-                       std::numeric_limits<double>::infinity()});
+                       std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()});
     });
     return out;
 }

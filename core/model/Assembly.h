@@ -100,11 +100,13 @@ struct RecoveryInfo {
     double altitude_m = 0;   // above ground, for DeployEvent::Altitude
     double mass_kg = 0;
     // Flight times of the events of the device's own stage, set by the flight set-up from its
-    // staging plan: its motor's ejection charge (DeployEvent::Ejection) and the stage's
-    // separation (DeployEvent::Separation; the delay is added). Infinite: never (no motor, a
-    // plugged one; the uppermost stage never separates).
+    // staging plan: its motor's ejection charge (DeployEvent::Ejection), the stage's separation
+    // (DeployEvent::Separation) and the separation of the stage below (LowerSeparation), the
+    // delay added to both separations. Infinite: never (no motor, a plugged one; the uppermost
+    // stage never separates, the aft-most has none below).
     double ejectionTime_s = std::numeric_limits<double>::infinity();
     double separationTime_s = std::numeric_limits<double>::infinity();
+    double lowerSeparationTime_s = std::numeric_limits<double>::infinity();
 };
 // The recovery devices of the subtree `root` (the rocket, or one stage of it).
 std::vector<RecoveryInfo> recoveryDevices(const Component& root);

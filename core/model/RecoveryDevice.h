@@ -6,8 +6,9 @@
 
 namespace loft {
 
-// Separation: when the device's own stage separates from the stage above (+ delay).
-enum class DeployEvent { Apogee = 0, Altitude, Ejection, Separation };
+// Separation: when the device's own stage separates from the stage above; LowerSeparation: when
+// the stage below separates from the device's stage (each + delay).
+enum class DeployEvent { Apogee = 0, Altitude, Ejection, Separation, LowerSeparation };
 
 class RecoveryDevice : public Component {
 public:

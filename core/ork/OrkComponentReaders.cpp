@@ -510,6 +510,8 @@ std::unique_ptr<Component> OrkRocketBuilder::recovery(const pugi::xml_node& e, b
             warn(dep, "the deployment delay after the ejection charge is not modelled (deploys at ejection)");
     } else if (event == "separation") {
         loftEvent = static_cast<int>(DeployEvent::Separation);
+    } else if (event == "lowerstageseparation") {
+        loftEvent = static_cast<int>(DeployEvent::LowerSeparation);
     } else {
         warn(dep, "deployment at '" + event + "' is not supported; Loft deploys it at apogee");
         loftEvent = static_cast<int>(DeployEvent::Apogee);

@@ -90,6 +90,9 @@ struct OrkStoredSimulation {
     std::string configId;              // motor configuration flown
     std::string motorSummary;          // "Estes A8-3", "AeroTech K550W-none + AeroTech I211W-none"
     std::vector<std::string> branches; // data branch names (one per stage that flew separately)
+    // The highest "Altitude" of each data branch's stored series (same order; NaN where the
+    // branch stores none): a separated stage's apogee.
+    std::vector<double> branchApogees_m;
     std::vector<std::string> extensions;  // simulation extension ids (roll control, air-start, ...)
 
     double rodLength_m = NAN, rodAngle_deg = NAN, rodDirection_deg = NAN;

@@ -140,8 +140,17 @@ OrkStoredSimulation readStoredSimulation(const OrkXmlContext& ctx, const pugi::x
         bool first = true;
         for (const pugi::xml_node& b : fd.children("databranch")) {
             s.branches.push_back(b.attribute("name").value());
+            OrkSeries series;
+            readSeries(b, series);
+            double top = NAN;
+            for (std::size_t i = 0; i < series.rows.size(); ++i) {
+                const double z = series.at(i, "Altitude");
+                if (std::isfinite(z) && !(z <= top))
+                    top = z;
+            }
+            s.branchApogees_m.push_back(top);
             if (first)
-                readSeries(b, s.series);
+                s.series = std::move(series);
             first = false;
         }
         if (!s.series.rows.empty()) {

@@ -170,6 +170,21 @@ void saveReportFile(const pugi::xml_document& doc, const std::string& path)
 
 namespace {
 
+// One <event index=...> per event under `parent`.
+void writeEvents(pugi::xml_node parent, const std::vector<FlightEvent>& events)
+{
+    int i = 0;
+    for (const FlightEvent& e : events) {
+        pugi::xml_node n = appendIndexed(parent, "event", i++);
+        setReportText(n, "type", e.type);
+        if (!e.name.empty())
+            setReportText(n, "name", e.name);
+        setReportNumber(n, "time_s", e.time_s);
+        setReportNumber(n, "altitude_m", e.altitude_m);
+        setReportNumber(n, "velocity_mps", e.velocity_mps);
+    }
+}
+
 void writeFlightDocument(pugi::xml_document& doc, const Design& design, const FlightSetup& setup,
                          const FlightResult& r)
 {
@@ -231,18 +246,9 @@ void writeFlightDocument(pugi::xml_document& doc, const Design& design, const Fl
             value(f.key, f.unit, *v);
 
     pugi::xml_node events = flight.append_child("events");
-    int i = 0;
-    for (const FlightEvent& e : r.events) {
-        pugi::xml_node n = appendIndexed(events, "event", i++);
-        setReportText(n, "type", e.type);
-        if (!e.name.empty())
-            setReportText(n, "name", e.name);
-        setReportNumber(n, "time_s", e.time_s);
-        setReportNumber(n, "altitude_m", e.altitude_m);
-        setReportNumber(n, "velocity_mps", e.velocity_mps);
-    }
+    writeEvents(events, r.events);
     pugi::xml_node deps = flight.append_child("deployments");
-    i = 0;
+    int i = 0;
     for (const DeploymentSummary& dsum : r.deployments) {
         pugi::xml_node n = appendIndexed(deps, "deployment", i++);
         setReportText(n, "name", dsum.name);
@@ -250,6 +256,24 @@ void writeFlightDocument(pugi::xml_document& doc, const Design& design, const Fl
         setReportNumber(n, "altitude_m", dsum.altitude_m);
         setReportNumber(n, "velocity_mps", dsum.velocity_mps);
         setReportNumber(n, "descent_rate_mps", dsum.descentRate_mps);
+    }
+    // Every branch: the main one (the summary above) first, then each separated part.
+    pugi::xml_node branches = flight.append_child("branches");
+    std::vector<const FlightResult*> all{&r};
+    for (const FlightResult& b : r.branches)
+        all.push_back(&b);
+    i = 0;
+    for (const FlightResult* b : all) {
+        pugi::xml_node n = appendIndexed(branches, "branch", i++);
+        setReportText(n, "name", b->branchName);
+        setReportNumber(n, "apogee_m", b->apogee_m);
+        setReportNumber(n, "time_to_apogee_s", b->timeToApogee_s);
+        setReportNumber(n, "max_velocity_mps", b->maxVelocity_mps);
+        setReportNumber(n, "landing_east_m", b->landingEast_m);
+        setReportNumber(n, "landing_north_m", b->landingNorth_m);
+        setReportNumber(n, "ground_hit_velocity_mps", b->groundHitVelocity_mps);
+        setReportNumber(n, "flight_time_s", b->flightTime_s);
+        writeEvents(n, b->events);
     }
 }
 

@@ -3,6 +3,7 @@
 #include "util/LoftNumbers.h"
 #include "report/MonteCarloReportXml.h"
 #include "util/AtomicFile.h"
+#include "util/CsvFields.h"
 
 #include <algorithm>
 #include <charconv>
@@ -30,19 +31,6 @@ std::string exactNumber(double v)
     char buf[64];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
     return std::string(buf, r.ptr);
-}
-
-std::string csvField(const std::string& s)
-{
-    if (s.find_first_of(",\"\n\r") == std::string::npos)
-        return s;
-    std::string q = "\"";
-    for (char c : s) {
-        if (c == '"')
-            q += '"';
-        q += c;
-    }
-    return q + "\"";
 }
 
 // Keeps a '#' line on one line.
@@ -91,7 +79,7 @@ std::string headerRow(const std::vector<InputInfo>& inputs)
 {
     std::string line = "run,ok,failure";
     for (const InputInfo& in : inputs)
-        line += "," + csvField(header(in.key, fileUnit(in.quantity)));
+        line += "," + quoteCsvField(header(in.key, fileUnit(in.quantity)));
     for (const MonteCarloOutput& o : monteCarloOutputs())
         line += "," + header(o.csvKey, o.unit);
     return line;
@@ -102,7 +90,7 @@ std::string metaLine(const char* name, const std::vector<std::string>& fields)
 {
     std::string line = std::string("# ") + name;
     for (const std::string& f : fields)
-        line += "," + csvField(escapeText(f));
+        line += "," + quoteCsvField(escapeText(f));
     return line + "\n";
 }
 
@@ -231,7 +219,7 @@ void appendRow(const MonteCarloResult& r, const RunRecord& run, std::string& lin
 {
     line += std::to_string(run.index);
     line += run.ok ? ",1," : ",0,";
-    line += csvField(run.failure);
+    line += quoteCsvField(run.failure);
     for (size_t k = 0; k < r.inputs.size(); ++k) {
         line += ',';
         if (k < run.inputs.size())

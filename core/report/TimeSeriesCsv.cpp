@@ -1,6 +1,7 @@
 #include "report/TimeSeriesCsv.h"
 
 #include "util/AtomicFile.h"
+#include "util/CsvFields.h"
 #include "util/InputError.h"
 
 #include <cstdio>
@@ -10,7 +11,12 @@ namespace loft {
 
 void writeTimeSeriesCsv(const FlightResult& result, std::ostream& out)
 {
+    // A staged flight leads with a "branch" column and lists the main branch's rows, then each
+    // separated branch's.
+    const bool staged = !result.branches.empty();
     const auto& cols = FlightTimeSeries::columns();
+    if (staged)
+        out << "branch,";
     for (size_t i = 0; i < cols.size(); ++i) {
         out << (i ? "," : "") << cols[i].key;
         if (cols[i].unit[0])
@@ -18,13 +24,20 @@ void writeTimeSeriesCsv(const FlightResult& result, std::ostream& out)
     }
     out << "\n";
     char buf[32];
-    for (const auto& row : result.series.rows) {
-        for (size_t i = 0; i < row.size(); ++i) {
-            std::snprintf(buf, sizeof buf, "%.10g", row[i]);
-            out << (i ? "," : "") << buf;
+    const auto rows = [&](const FlightResult& r) {
+        for (const auto& row : r.series.rows) {
+            if (staged)
+                out << quoteCsvField(r.branchName) << ",";
+            for (size_t i = 0; i < row.size(); ++i) {
+                std::snprintf(buf, sizeof buf, "%.10g", row[i]);
+                out << (i ? "," : "") << buf;
+            }
+            out << "\n";
         }
-        out << "\n";
-    }
+    };
+    rows(result);
+    for (const FlightResult& b : result.branches)
+        rows(b);
 }
 
 void writeTimeSeriesCsvFile(const FlightResult& result, const std::string& path)

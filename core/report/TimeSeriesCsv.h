@@ -1,7 +1,8 @@
 #pragma once
 // Writes a flight's time series as CSV: one header row "key (unit)" per column
 // (FlightTimeSeries::columns()), then one row per output time, numbers with 10 significant
-// digits. Angles in degrees, everything else SI.
+// digits. Angles in degrees, everything else SI. A staged flight (FlightResult::branches) has a
+// first column "branch" (the branch's name) and every branch's rows, the main branch's first.
 #include "sim/FlightResult.h"
 
 #include <ostream>

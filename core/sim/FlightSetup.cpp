@@ -222,6 +222,8 @@ std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, size_t firs
         for (RecoveryInfo r : recoveryDevices(*stages[k])) {
             r.ejectionTime_s = t.ejection_s;
             r.separationTime_s = t.separation_s + r.delay_s;
+            if (first + k + 1 < sd.times.size())
+                r.lowerSeparationTime_s = sd.times[first + k + 1].separation_s + r.delay_s;
             s->recovery.push_back(r);
         }
     }

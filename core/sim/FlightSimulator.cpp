@@ -251,6 +251,8 @@ FlightResult Flight::fly(double t, FlightState y, FlightPhase phase)
                 at(id, rd.ejectionTime_s);
             } else if (rd.event == DeployEvent::Separation && std::isfinite(rd.separationTime_s)) {
                 at(id, rd.separationTime_s);
+            } else if (rd.event == DeployEvent::LowerSeparation && std::isfinite(rd.lowerSeparationTime_s)) {
+                at(id, rd.lowerSeparationTime_s);
             } else if (apogeeDone_ && rd.event == DeployEvent::Apogee) {
                 const double te = apogeeTime_ + rd.delay_s;
                 add(id, ode::EventDirection::Rising, [te](double tt, const FlightState&) { return tt - te; });
@@ -416,6 +418,7 @@ FlightResult Flight::fly(double t, FlightState y, FlightPhase phase)
             const RecoveryInfo& rd = s_->recovery[i];
             const bool due = (rd.event == DeployEvent::Ejection && rd.ejectionTime_s <= t)
                              || (rd.event == DeployEvent::Separation && rd.separationTime_s <= t)
+                             || (rd.event == DeployEvent::LowerSeparation && rd.lowerSeparationTime_s <= t)
                              || (apogeeDone_ && rd.event == DeployEvent::Apogee && apogeeTime_ + rd.delay_s <= t)
                              || (apogeeDone_ && rd.event == DeployEvent::Altitude && rd.altitude_m >= y[state::Up]);
             if (due && !landed)

@@ -67,4 +67,17 @@ std::vector<std::string> splitCsvFields(std::string_view line)
     return fields;
 }
 
+std::string quoteCsvField(const std::string& s)
+{
+    if (s.find_first_of(",\"\n\r") == std::string::npos)
+        return s;
+    std::string q = "\"";
+    for (char c : s) {
+        if (c == '"')
+            q += '"';
+        q += c;
+    }
+    return q + "\"";
+}
+
 } // namespace loft

@@ -16,4 +16,8 @@ namespace loft {
 
 std::vector<std::string> splitCsvFields(std::string_view line);
 
+// `s` as one field of a CSV Loft writes: as it is, or, if it holds a comma, quote or line end,
+// in double quotes with its quotes doubled (RFC 4180).
+std::string quoteCsvField(const std::string& s);
+
 } // namespace loft

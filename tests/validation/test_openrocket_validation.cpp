@@ -47,10 +47,12 @@ const QString kOr = QStringLiteral(LOFT_SHARED_DIR) + "/openrocket";
 const QString kDoc = QStringLiteral(LOFT_SOURCE_DIR) + "/docs/validation.md";
 
 constexpr double kApogeeTol = 0.05, kApogeeMedian = 0.02, kVelocityTol = 0.05, kTimeTol = 0.05;
+constexpr double kBranchApogeeTol = 0.10;
 
-// The single-stage flights Loft models completely, by (file, stored simulation): the flights held
-// to the targets. Chosen when the targets were set (no staging, pods, tube fins or simulation
-// extensions in OpenRocket's file); 35 of the stored simulations.
+// The flights Loft models completely, by (file, stored simulation): the flights held to the
+// targets. The single-stage ones were chosen when the targets were set (no staging, pods, tube
+// fins or simulation extensions in OpenRocket's file), 35 of the stored simulations; the staged
+// ones joined when staging was simulated (issue 11), each within the targets then.
 const std::set<std::pair<QString, QString>> kHeld = {
     {"3D printable nose cone and fins.ork", "Simulation 1"},
     {"3D printable nose cone and fins.ork", "Simulation 2"},
@@ -87,8 +89,19 @@ const std::set<std::pair<QString, QString>> kHeld = {
     {"asimple.ork", "Simulation 3 - too short delay"},
     {"asimple.ork", "Simulation 4"},
     {"asimple.ork", "Simulation 5"},
+    {"Deployable payload.ork", "Simulation 1"},
+    {"Deployable payload.ork", "Simulation 2"},
+    {"Deployable payload.ork", "Simulation 3 - too short delay"},
+    {"Deployable payload.ork", "Simulation 4"},
+    {"Deployable payload.ork", "Simulation 5"},
+    {"Three stage low power rocket.ork", "Simulation 1"},
+    {"Three stage low power rocket.ork", "Simulation 2"},
+    {"Three stage low power rocket.ork", "Simulation 3"},
+    {"Two stage high power rocket.ork", "Simulation 1"},
+    {"Two stage high power rocket.ork", "Simulation 2"},
+    {"02.Two-stage.ork", "Simulation 1"},
 };
-constexpr int kHeldCount = 35;
+constexpr int kHeldCount = 46;
 
 struct Flight {
     QString file, sim, status, orMotors, loftMotor;
@@ -101,6 +114,11 @@ struct Flight {
     double orMass = NAN, mass = NAN;             // launch mass
     double mach = NAN, orCd = NAN, cd = NAN;     // at OpenRocket's max-velocity data point (before separation)
     double orCdF = NAN, orCdP = NAN, orCdB = NAN, cdF = NAN, cdP = NAN, cdB = NAN;
+    // Each separated branch: its name and apogee, Loft's and the stored series' (OpenRocket
+    // flies its branches as a stack: the part that separated last is stored first after the
+    // main branch, so Loft's i-th separated branch is OpenRocket's (n - i)-th).
+    struct Branch { QString name; double orApogee = NAN, apogee = NAN; };
+    std::vector<Branch> branches;
 };
 
 std::vector<QMap<QString, QString>> csv()
@@ -197,17 +215,16 @@ Flight fly(const QString& path, const QMap<QString, QString>& row)
     out.orMass = s.launchMass_kg;
     out.gated = kHeld.count({out.file, out.sim}) > 0;
     QStringList why;
-    if (out.gated && !(f.singleStage() && f.fullyModelled()))
+    if (out.gated && !f.fullyModelled())
         why << "listed as held, but the importer reports parts Loft does not model";
     for (const auto& n : f.notModelled)
         why << QString::fromStdString(n);
-    if (!f.motor) {
-        out.why = "no motor Loft can fire";
-        return out;
-    }
-    out.loftMotor = QString::fromStdString(f.motor->designation);
+    if (f.motor)
+        out.loftMotor = QString::fromStdString(f.motor->designation);
     try {
-        const FlightSetup setup = makeFlightSetup(resolveDesign(f.design, &*f.motor, &w), {}, &w);
+        // An upper stage's motor is its stage's (Stage::motor): a flight may light none at the
+        // bottom (simulateFlight says so when nothing lights at launch).
+        const FlightSetup setup = makeFlightSetup(resolveDesign(f.design, f.motor ? &*f.motor : nullptr, &w), {}, &w);
         const MassProperties m0 = setup.massAt(0);
         out.mass = m0.mass_kg;
         compareDrag(f, setup, out);
@@ -224,6 +241,13 @@ Flight fly(const QString& path, const QMap<QString, QString>& row)
             out.ground = r.groundHitVelocity_mps;
             out.rail = r.railExitVelocity_mps;
             out.delay = r.optimumDelay_s();
+            const size_t n = r.branches.size();
+            for (size_t i = 0; i < n; ++i) {
+                Flight::Branch b{QString::fromStdString(r.branches[i].branchName), NAN, r.branches[i].apogee_m};
+                if (s.branchApogees_m.size() == n + 1)
+                    b.orApogee = s.branchApogees_m[n - i];
+                out.branches.push_back(b);
+            }
         }
     } catch (const InputError& e) {
         why << QString("Loft: ") + e.what();
@@ -361,8 +385,8 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
         << "The README of the data notes that the same A8 flight reads 47.3, 48.0 and 50.6 m across "
            "OpenRocket releases: a few percent is the spread between OpenRocket versions themselves.\n\n"
         << "## Targets\n\n"
-        << "Held for the " << gatedCount << " single-stage flights that Loft models completely (no "
-           "staging, pods, tube fins or simulation extensions):\n\n"
+        << "Held for the " << gatedCount << " flights that Loft models completely (no pods, booster "
+           "sets, tube fins or simulation extensions; staged flights included):\n\n"
         << summary << "\n";
     if (!failures.isEmpty()) {
         out << "Missed:\n\n";
@@ -391,13 +415,31 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
         }
         out << "\n";
     };
-    out << "## Single-stage flights Loft models completely\n\n";
+    out << "## Flights Loft models completely\n\n";
     table(true);
     out << "## Other stored simulations\n\n"
-        << "Flown as far as Loft can (staging is not simulated yet: all stages fly together on the "
-           "bottom stage's motors, upper-stage motors are carried as mass; pods, booster sets and "
-           "tube fins are carried as mass without aerodynamics; simulation extensions do not run).\n\n";
+        << "Flown as far as Loft can (pods, booster sets and tube fins are carried as mass without "
+           "aerodynamics, their motors are not fired; simulation extensions do not run).\n\n";
     table(false);
+
+    // Separated branches: target 10 % of the apogee of the stored branch's series.
+    out << "## Separated stages\n\n"
+        << "Each part that separates is flown from its separation to the ground on its own (its mass, "
+           "aerodynamics and recovery devices); its apogee against the highest altitude of OpenRocket's "
+           "stored data branch. Target: within " << QString::number(100 * kBranchApogeeTol) << " %.\n\n"
+        << "| file | simulation | branch | apogee OR (m) | Loft | diff | met |\n|---|---|---|---|---|---|---|\n";
+    for (const Flight& f : flights)
+        for (const Flight::Branch& b : f.branches) {
+            const double r = rel(b.apogee, b.orApogee);
+            const bool met = std::abs(r) <= kBranchApogeeTol;
+            if (f.gated && std::isfinite(r) && !met)
+                failures << QString("%1 / %2: branch %3 apogee %4 (OpenRocket %5, Loft %6)")
+                                .arg(f.file, f.sim, b.name, pct(r), num(b.orApogee), num(b.apogee));
+            out << "| " << esc(f.file) << " | " << esc(f.sim) << " | " << esc(b.name) << " | " << num(b.orApogee)
+                << " | " << num(b.apogee) << " | " << pct(r) << " | "
+                << (std::isfinite(r) ? (met ? "yes" : "**no**") : "–") << " |\n";
+        }
+    out << "\n";
 
     out << "## Drag coefficient parts at the maximum-velocity point\n\n"
         << "OpenRocket's stored friction, pressure and base drag coefficients against Loft's at the "

@@ -161,6 +161,8 @@ private slots:
     void writeFailureKeepsOldFile();
     void readMissingFileNamesIt();
     void motorSettingsRoundTrip();
+    void stagesRoundTrip();
+    void versionOneReadsAsBefore();
 };
 
 // The <motor> element's design numbers: read as written (SI, from the nozzle end), written back
@@ -370,7 +372,51 @@ void TestLoftFile::anglesWrittenInDegrees()
     QVERIFY(s.find("<motor_mount>false</motor_mount>") != std::string::npos);
     QVERIFY(s.find("<axial_method>bottom</axial_method>") != std::string::npos);
     QVERIFY(s.find("<rtol>0.0001</rtol>") != std::string::npos);  // printf %.15g style
-    QVERIFY(s.find("<loft version=\"1\">") != std::string::npos);
+    QVERIFY(s.find("<loft version=\"2\">") != std::string::npos);
+}
+
+void TestLoftFile::stagesRoundTrip()
+{
+    // Version 2: a stage above the aft-most holds its motor, ignition and separation rules.
+    const std::string xml =
+        "<loft version=\"2\"><rocket>"
+        "<stage name=\"Sustainer\"><ignition_event>lower_burnout</ignition_event>"
+        "<ignition_delay>0.5</ignition_delay><motor_delay>7</motor_delay>"
+        "<motor ref=\"AeroTech:H148R\"><dry_mass>0.1</dry_mass></motor>"
+        "<bodytube name=\"Upper\"/></stage>"
+        "<stage name=\"Booster\"><separation_event>upper_ignition</separation_event>"
+        "<separation_delay>0.25</separation_delay><bodytube name=\"Lower\"/></stage>"
+        "</rocket><motor ref=\"AeroTech:H148R\"/></loft>";
+    Warnings w;
+    const Design d = parseLoft(xml, kFile, &w);
+    QVERIFY2(w.empty(), w.empty() ? "" : w.front().text().c_str());
+    const auto& up = static_cast<const Stage&>(*d.rocket->child(0));
+    const auto& low = static_cast<const Stage&>(*d.rocket->child(1));
+    QCOMPARE(up.ignitionEvent(), IgnitionEvent::LowerBurnout);
+    QCOMPARE(up.ignitionDelay_s(), 0.5);
+    QCOMPARE(up.prop(Stage::MotorDelayP), 7.0);
+    QCOMPARE(up.motorRef, std::string("AeroTech:H148R"));
+    QCOMPARE(*up.motorSettings.dryMass_kg, 0.1);
+    QCOMPARE(low.separationEvent(), SeparationEvent::UpperIgnition);
+    QCOMPARE(low.separationDelay_s(), 0.25);
+    QVERIFY(low.motorRef.empty());
+    const std::string once = serializeLoft(d);
+    QVERIFY(once.find("<separation_event>upper_ignition</separation_event>") != std::string::npos);
+    const Design again = parseLoft(once, kFile);
+    QCOMPARE(static_cast<const Stage&>(*again.rocket->child(0)).motorRef, std::string("AeroTech:H148R"));
+    QCOMPARE(serializeLoft(again), once);
+}
+
+void TestLoftFile::versionOneReadsAsBefore()
+{
+    // A version 1 file has no stage rules: its stages take the defaults; it saves as version 2.
+    Warnings w;
+    const Design d = parseLoft("<loft version=\"1\"><rocket><stage><bodytube/></stage></rocket></loft>", kFile, &w);
+    QVERIFY(w.empty());
+    const auto& st = static_cast<const Stage&>(*d.rocket->child(0));
+    QCOMPARE(st.separationEvent(), SeparationEvent::Ejection);
+    QCOMPARE(st.ignitionEvent(), IgnitionEvent::Automatic);
+    QVERIFY(serializeLoft(d).find("<loft version=\"2\">") != std::string::npos);
 }
 
 void TestLoftFile::missingSectionsGiveDefaults()
