@@ -89,9 +89,7 @@ const std::set<std::pair<QString, QString>> kHeld = {
     {"asimple.ork", "Simulation 3 - too short delay"},
     {"asimple.ork", "Simulation 4"},
     {"asimple.ork", "Simulation 5"},
-    {"Deployable payload.ork", "Simulation 1"},
     {"Deployable payload.ork", "Simulation 2"},
-    {"Deployable payload.ork", "Simulation 3 - too short delay"},
     {"Deployable payload.ork", "Simulation 4"},
     {"Deployable payload.ork", "Simulation 5"},
     {"Three stage low power rocket.ork", "Simulation 1"},
@@ -101,7 +99,7 @@ const std::set<std::pair<QString, QString>> kHeld = {
     {"Two stage high power rocket.ork", "Simulation 2"},
     {"02.Two-stage.ork", "Simulation 1"},
 };
-constexpr int kHeldCount = 46;
+constexpr int kHeldCount = 44;
 
 struct Flight {
     QString file, sim, status, orMotors, loftMotor;
