@@ -164,6 +164,15 @@ MotorMountInfo findMotorMount(const Component& rocket)
     return lastBody;
 }
 
+MotorMountInfo findDesignMotorMount(const Rocket& rocket)
+{
+    const Component* aft = nullptr;
+    for (const auto& c : rocket.children())
+        if (c->type() == ComponentType::Stage)
+            aft = c.get();
+    return findMotorMount(aft ? *aft : static_cast<const Component&>(rocket));
+}
+
 std::vector<RecoveryInfo> recoveryDevices(const Component& rocket)
 {
     std::vector<RecoveryInfo> out;

@@ -90,6 +90,9 @@ std::vector<std::string> motorFitProblems(const MotorMountInfo& mount, double mo
 // mount (depth first); else its aft-most inner tube or, failing that, its aft-most body tube
 // with its aft end as mount.
 MotorMountInfo findMotorMount(const Component& root);
+// The mount of the design's motor: findMotorMount of the rocket's aft-most stage (the whole
+// rocket's if it has no stage). Upper stages hold their own motors in their own mounts.
+MotorMountInfo findDesignMotorMount(const Rocket& rocket);
 
 struct RecoveryInfo {
     std::string name;

@@ -85,7 +85,7 @@ void LiveAnalysis::recompute()
         a.internals = collectInternalParts(rocket);
         const MassProperties* motorPtr = nullptr;
         if (const Motor* m = doc_->motor()) {
-            const MotorMountInfo mount = findMotorMount(rocket);
+            const MotorMountInfo mount = findDesignMotorMount(rocket);
             if (mount.found) {
                 a.hasMotor = true;
                 a.motorName = QString::fromStdString(m->designation);

@@ -33,7 +33,7 @@ bool fillMountCombo(QComboBox* combo, const Rocket& rocket)
 {
     combo->clear();
     const auto candidates = motorMountCandidates(rocket);
-    const MotorMountInfo current = findMotorMount(rocket);
+    const MotorMountInfo current = findDesignMotorMount(rocket);
     int pick = -1;
     for (const Component* c : candidates) {
         const ComponentPath p = pathOf(*c);

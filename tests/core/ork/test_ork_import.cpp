@@ -304,7 +304,7 @@ void TestOrkImport::everyFileOpensAndListsWhatIsNotModelled()
     if (name.startsWith("Pods--"))
         QVERIFY(mentions("mass only") && !first.fullyModelled());
     if (name == "Three stage low power rocket.ork")
-        QVERIFY(mentions("staging") && first.activeStages == 3);
+        QVERIFY(first.fullyModelled() && first.activeStages == 3);  // staging is flown
     if (name == "A simple model rocket.ork" || name == "Dual parachute deployment.ork")
         QVERIFY(first.fullyModelled() && first.singleStage());
 }
@@ -324,9 +324,18 @@ void TestOrkImport::launchMassAndCgEqualOpenRockets()
             const OrkFlight f = readOrkFlight(file.toStdString(), std::to_string(s.number), &w);
             MassProperties m = dryMass(*f.design.rocket);
             if (f.motor) {
-                const MotorMountInfo mount = findMotorMount(*f.design.rocket);
+                const MotorMountInfo mount = findDesignMotorMount(*f.design.rocket);
                 const MotorMassState ms = f.motor->massState(0);
                 m += MassProperties{ms.mass_kg, mount.aftX_m - f.motor->length_m + ms.cg_m, 0, 0};
+            }
+            // The upper stages' motors, each in its stage's mount.
+            for (const auto& c : f.design.rocket->children()) {
+                const auto* st = dynamic_cast<const Stage*>(c.get());
+                if (!st || !st->motor)
+                    continue;
+                const MotorMountInfo mount = findMotorMount(*st);
+                const MotorMassState ms = st->motor->massState(0);
+                m += MassProperties{ms.mass_kg, mount.aftX_m - st->motor->length_m + ms.cg_m, 0, 0};
             }
             const QString where = QFileInfo(file).fileName() + " / " + QString::fromStdString(s.name);
             QVERIFY2(std::abs(m.mass_kg - s.launchMass_kg) <= 0.015 * s.launchMass_kg,

@@ -200,12 +200,20 @@ void TestOrkMotors::configurationsFlyTheirMotors()
         LOFT_COMPARE_REL(f.motor->totalImpulse_ns(), expected, 1e-6);
         QVERIFY(f.fullyModelled());
     }
-    // The two-stage HP rocket's sustainer motor is carried (its mass) but not fired.
+    // The two-stage HP rocket: the booster's motor is the design's, the sustainer's is its
+    // stage's, lit at the booster's burnout; the booster separates at its burnout (Simulation 1's
+    // configuration).
     Warnings w;
     const OrkFlight two = readOrkFlight((kShared + "/openrocket/examples/Two stage high power rocket.ork").toStdString(), "1", &w);
     QCOMPARE(two.activeStages, 2);
     QCOMPARE(two.burnCount, 1);
-    QVERIFY(!two.fullyModelled());
+    QVERIFY(two.fullyModelled());
+    const auto& sustainer = static_cast<const Stage&>(*two.design.rocket->child(0));
+    const auto& booster = static_cast<const Stage&>(*two.design.rocket->child(1));
+    QVERIFY(sustainer.motor);
+    QCOMPARE(sustainer.motor->designation, std::string("H148R"));
+    QCOMPARE(sustainer.ignitionEvent(), IgnitionEvent::LowerBurnout);
+    QCOMPARE(booster.separationEvent(), SeparationEvent::Burnout);
 }
 
 QTEST_APPLESS_MAIN(TestOrkMotors)
