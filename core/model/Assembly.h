@@ -8,6 +8,7 @@
 #include "model/Rocket.h"
 #include "model/Shape.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -85,9 +86,13 @@ MotorMountInfo mountInfo(const Component& tube);
 // than the tube with its overhang (the motor would reach past the tube's fore end). Empty if it
 // fits or there is no mount.
 std::vector<std::string> motorFitProblems(const MotorMountInfo& mount, double motorDiameter_m, double motorLength_m);
-// The first component flagged as motor mount (depth first); else the aft-most inner tube or,
-// failing that, the aft-most body tube with its aft end as mount.
-MotorMountInfo findMotorMount(const Rocket& rocket);
+// The first component of the subtree `root` (the rocket, or one stage of it) flagged as motor
+// mount (depth first); else its aft-most inner tube or, failing that, its aft-most body tube
+// with its aft end as mount.
+MotorMountInfo findMotorMount(const Component& root);
+// The mount of the design's motor: findMotorMount of the rocket's aft-most stage (the whole
+// rocket's if it has no stage). Upper stages hold their own motors in their own mounts.
+MotorMountInfo findDesignMotorMount(const Rocket& rocket);
 
 struct RecoveryInfo {
     std::string name;
@@ -97,7 +102,16 @@ struct RecoveryInfo {
     double delay_s = 0;
     double altitude_m = 0;   // above ground, for DeployEvent::Altitude
     double mass_kg = 0;
+    // Flight times of the events of the device's own stage, set by the flight set-up from its
+    // staging plan: its motor's ejection charge (DeployEvent::Ejection), the stage's separation
+    // (DeployEvent::Separation) and the separation of the stage below (LowerSeparation), the
+    // delay added to both separations. Infinite: never (no motor, a plugged one; the uppermost
+    // stage never separates, the aft-most has none below).
+    double ejectionTime_s = std::numeric_limits<double>::infinity();
+    double separationTime_s = std::numeric_limits<double>::infinity();
+    double lowerSeparationTime_s = std::numeric_limits<double>::infinity();
 };
-std::vector<RecoveryInfo> recoveryDevices(const Rocket& rocket);
+// The recovery devices of the subtree `root` (the rocket, or one stage of it).
+std::vector<RecoveryInfo> recoveryDevices(const Component& root);
 
 } // namespace loft

@@ -21,5 +21,8 @@ std::vector<std::string> splitCsvFields(std::string_view line);
 std::string readCsvText(const std::string& path);
 // The text split into lines at \n, \r\n or a lone \r; line i of the file is element i - 1.
 std::vector<std::string> splitCsvLines(const std::string& text);
+// `s` as one field of a CSV Loft writes: as it is, or, if it holds a comma, quote or line end,
+// in double quotes with its quotes doubled (RFC 4180).
+std::string quoteCsvField(const std::string& s);
 
 } // namespace loft
