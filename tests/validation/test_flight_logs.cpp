@@ -5,10 +5,11 @@
 // table this prints between its "generated" markers; the test fails when the committed table is
 // not what the designs fly now (LOFT_UPDATE_DOCS=1 rewrites it).
 //
-// Checks against the issue's targets (issue 13 §3), in the standard atmosphere at the site
-// elevation (the day's weather is another branch's): every apogee within 8 % of the measured
-// one; a fit never leaves the ascent RMS larger than the design's own. The RMS target of 4 % of
-// the apogee is set for the day's weather: misses are listed in the document, not failed here.
+// Each design flies as committed, in the day's weather where it holds the ERA5 file (as
+// `loft-cli compare` flies it). Checks against the issue's targets (issue 13 §3): every apogee
+// within 8 % of the measured one; a fit never leaves the ascent RMS larger than the design's own.
+// The RMS target of 4 % of the apogee is a statement about the models: misses are listed in the
+// document, not failed here.
 #include "calibration/FlightCalibration.h"
 #include "files/DesignFiles.h"
 
@@ -37,7 +38,7 @@ const Flight kFlights[] = {
     {"Bella Lui", "bella_lui.csv", "bella_lui.loft"},
     {"Cavour", "cavour.csv", "cavour.loft"},
     {"Genesis", "genesis.csv", "genesis.loft"},
-    {"Halcyon", "halcyon_altimeter.csv", nullptr},
+    {"Halcyon", "halcyon_altimeter.csv", "halcyon.loft"},
     {"Juno III", "juno3.csv", "juno3.loft"},
     {"NDRT 2020", "ndrt_2020.csv", "ndrt_2020.loft"},
 };
@@ -92,7 +93,7 @@ private slots:
         }
         table += "\n(d): no velocity column in the log; its altitude's smoothed derivative.\n";
         table += misses.isEmpty() ? QString("\nEvery flight meets the 4 % ascent RMS target.\n")
-                                  : "\nAbove the 4 % ascent RMS target (set for the day's weather): "
+                                  : "\nAbove the 4 % ascent RMS target: "
                                         + misses.join("; ") + ".\n";
         qInfo("%s", qPrintable(table));
 
