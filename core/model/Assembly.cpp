@@ -110,11 +110,11 @@ MotorMountInfo mountInfo(const Component& c)
     // BodyTube and InnerTube hold a motor the same way: aft end + overhang, the tube's bore.
     if (c.type() == ComponentType::InnerTube) {
         const auto& t = static_cast<const InnerTube&>(c);
-        return {true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(), t.innerRadius(), c.absoluteX()};
+        return {true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(), t.innerRadius(), c.absoluteX(), &c};
     }
     if (c.type() == ComponentType::BodyTube) {
         const auto& t = static_cast<const BodyTube&>(c);
-        return {true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(), t.innerRadius(), c.absoluteX()};
+        return {true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(), t.innerRadius(), c.absoluteX(), &c};
     }
     return {};
 }

@@ -79,6 +79,7 @@ struct MotorMountInfo {
     double aftX_m = 0;       // where the motor's aft end sits (tube aft end + overhang)
     double innerRadius_m = 0;
     double foreX_m = 0;      // the tube's fore end
+    const Component* tube = nullptr;  // the mount itself (null when not found)
 };
 // The mount a body tube or inner tube makes (found = false for any other part).
 MotorMountInfo mountInfo(const Component& tube);

@@ -1,6 +1,7 @@
 #include "ork/OrkWriter.h"
 
 #include "util/Angles.h"
+#include "model/Assembly.h"
 #include "model/BodyTube.h"
 #include "model/FinSet.h"
 #include "model/InnerParts.h"
@@ -125,26 +126,9 @@ void Writer::material(pugi::xml_node e, const Component& c, const char* element,
 
 void Writer::findMount()
 {
-    // The tube Loft puts the motor in (model/Assembly.h findMotorMount): the first one flagged,
-    // else the aft-most inner tube, else the aft-most body tube.
-    const Component *flagged = nullptr, *inner = nullptr, *body = nullptr;
-    double innerAft = -1e9, bodyAft = -1e9;
-    design_.rocket->visit([&](const Component& c) {
-        if (c.type() != ComponentType::InnerTube && c.type() != ComponentType::BodyTube)
-            return;
-        if (!flagged && c.props().get("motor_mount") != 0.0)
-            flagged = &c;
-        const double aft = c.absoluteX() + c.length();
-        if (c.type() == ComponentType::InnerTube && aft >= innerAft) {
-            inner = &c;
-            innerAft = aft;
-        }
-        if (c.type() == ComponentType::BodyTube && aft >= bodyAft) {
-            body = &c;
-            bodyAft = aft;
-        }
-    });
-    mount_ = flagged ? flagged : inner ? inner : body;
+    // The tube that holds the design's motor, as the flight puts it there (the aft-most stage's
+    // mount: model/Assembly.h findDesignMotorMount); upper stages' mounts hold their own motors.
+    mount_ = findDesignMotorMount(*design_.rocket).tube;
 }
 
 void Writer::motorMount(pugi::xml_node e, const Component& tube)

@@ -202,7 +202,7 @@ void TestLoftErrors::invalidValueNamesFileLineField_data()
         "<openrocket", "loft", "not a Loft design file");
     row("missing version", "<?xml version=\"1.0\"?>\n\n<loft>\n</loft>\n", "<loft>",
         "loft/version", "needs a format version");
-    row("newer version", "<?xml version=\"1.0\"?>\n<loft version=\"2\">\n</loft>\n",
+    row("newer version", "<?xml version=\"1.0\"?>\n<loft version=\"3\">\n</loft>\n",
         "<loft version", "loft/version", "written by a newer Loft");
 }
 

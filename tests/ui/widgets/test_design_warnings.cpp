@@ -21,7 +21,8 @@ using namespace loft;
 using namespace loft::ui;
 
 namespace {
-const char* kTwoStage = LOFT_SHARED_DIR "/openrocket/examples/Two stage high power rocket.ork";
+// Parallel boosters are read as mass only, with a warning per booster set and motor.
+const char* kBoosters = LOFT_SHARED_DIR "/openrocket/examples/Parallel booster staging.ork";
 
 bool listed(const WarningsList* list, const QString& part)
 {
@@ -40,12 +41,12 @@ private slots:
     void everyFileWarningIsListedOnBothPages()
     {
         Warnings reference;
-        openDesign(kTwoStage, &reference);
-        QVERIFY2(!reference.empty(), "the two-stage example is read with warnings (staging)");
+        openDesign(kBoosters, &reference);
+        QVERIFY2(!reference.empty(), "the parallel-booster example is read with warnings (boosters)");
 
         MainWindow w;
         w.setRecordsRecentFiles(false);
-        QVERIFY(w.openFile(kTwoStage));
+        QVERIFY(w.openFile(kBoosters));
         QTRY_VERIFY(!w.editorPage()->liveFlight()->isPending());
         for (WarningsList* list : {w.editorPage()->warningsList(), w.flightPage()->warningsList()}) {
             QVERIFY(list);
