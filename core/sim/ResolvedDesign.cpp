@@ -6,17 +6,29 @@
 
 namespace loft {
 
-std::optional<Motor> resolveDesignMotor(const Design& design)
+namespace {
+
+// One mount's motor, as the design and each upper stage hold it: the exact curve if set, else the
+// reference (none if empty), with that mount's numbers applied; errors name the design file.
+std::optional<Motor> resolveMountMotor(const std::shared_ptr<const Motor>& curve, const std::string& ref,
+                                       const MotorSettings& settings, const Design& design)
 {
     try {
-        if (design.motor)
-            return applyMotorSettings(*design.motor, design);
-        if (design.motorRef.empty())
+        if (curve)
+            return applyMotorSettings(*curve, settings, design);
+        if (ref.empty())
             return std::nullopt;
-        return applyMotorSettings(resolveMotorReference(design.motorRef, design.sourcePath), design);
+        return applyMotorSettings(resolveMotorReference(ref, design.sourcePath), settings, design);
     } catch (const InputError& e) {
         throw e.inFile(design.sourcePath);
     }
+}
+
+} // namespace
+
+std::optional<Motor> resolveDesignMotor(const Design& design)
+{
+    return resolveMountMotor(design.motor, design.motorRef, design.motorSettings, design);
 }
 
 namespace {
@@ -52,12 +64,8 @@ DesignReferences readReferences(const Design& design, const Motor* motor, Warnin
     const auto& stages = design.rocket->children();
     for (size_t i = 0; i + 1 < stages.size(); ++i) {
         const auto* st = dynamic_cast<const Stage*>(stages[i].get());
-        std::optional<Motor> m;
-        if (st && st->motor)
-            m = applyMotorSettings(*st->motor, st->motorSettings, design);
-        else if (st && !st->motorRef.empty())
-            m = applyMotorSettings(resolveMotorReference(st->motorRef, design.sourcePath), st->motorSettings, design);
-        r.stageMotors.push_back(std::move(m));
+        r.stageMotors.push_back(st ? resolveMountMotor(st->motor, st->motorRef, st->motorSettings, design)
+                                   : std::nullopt);
     }
 
     if (!design.conditions.atmosphereTable.empty())
