@@ -30,6 +30,8 @@
 #include "motor/MotorFile.h"
 #include "sim/FlightSimulator.h"
 #include "sim/MotorSetup.h"
+#include "atmosphere/Wind.h"
+#include "util/Angles.h"
 #include "util/UtcTime.h"
 
 #include "NearCompare.h"
@@ -69,6 +71,12 @@ const QString kIndex = QStringLiteral("https://raw.githubusercontent.com/RocketP
 constexpr double kApogeeTol = 0.10;
 constexpr double kMeanTol = 0.04, kMedianTol = 0.035;
 constexpr double kWeatherApogeeTol = 0.08, kWeatherMeanTol = 0.03;
+// The designs whose constant wind is the surface wind the notebook's env.info() prints for the
+// day's weather at its launch hour (each design cites the line). NDRT's env.info() is commented
+// out; Juno III's file is not among the inputs.
+const QStringList kWindFromEnvInfo = {"bella_lui", "cavour", "genesis", "lince", "andromeda",
+                                      "astra", "erebus11", "halcyon"};
+constexpr double kSurfaceWindTol_mps = 0.02, kSurfaceWindTol_deg = 0.1;
 
 // RocketPy's SolidMotor grains: `count` hollow cylinders of propellant.
 struct Grains {
@@ -331,6 +339,9 @@ struct FlightRun {
     // In the day's weather (the design as committed, when it holds a weather file).
     QString weatherFile, launchTime;
     double weatherApogee = NAN, weatherInProcess = NAN, weatherDensity = NAN;
+    // The day's surface wind (the weather profile at the site, 0 m above it) and the design's
+    // constant wind, which is the notebook's env.info() surface wind where kWindFromEnvInfo says so.
+    double weatherWindSpeed = NAN, weatherWindFrom_deg = NAN, designWindSpeed = NAN, designWindFrom_deg = NAN;
 };
 
 // A path written in a design that points into ../shared/validation-inputs, re-rooted at
@@ -504,6 +515,11 @@ FlightRun fly(const FlightFacts& f)
             run.weatherApogee = j.value("apogee_m").toDouble(NAN);
             const FlightSetup ws = makeFlightSetup(resolveDesign(d, nullptr, &w), {}, &w);
             run.weatherDensity = ws.atmosphere.at(ws.siteElevation_m).density_kgm3;
+            const WindSample v = ws.wind.meanVelocityAt(0);
+            run.weatherWindSpeed = std::hypot(v.east_mps, v.north_mps);
+            run.weatherWindFrom_deg = fromDirectionOf(v);
+            run.designWindSpeed = d.conditions.props.get(LaunchConditions::WindSpeed);
+            run.designWindFrom_deg = radToDeg(d.conditions.props.get(LaunchConditions::WindFrom));
             const FlightResult rw = simulateFlight(ws);
             run.weatherInProcess = rw.ok() ? rw.apogee_m : NAN;
         }
@@ -587,6 +603,20 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
         if (!r.weatherFile.isEmpty() && !loft::test::nearRel(r.weatherInProcess, r.weatherApogee, 1e-8))
             failures << QString("%1: loft-cli apogee in the day's weather %2 m, in process %3 m")
                             .arg(f.id).arg(r.weatherApogee, 0, 'f', 6).arg(r.weatherInProcess, 0, 'f', 6);
+        // The launch hour: the day's surface wind at the design's <launch_time_utc> must be the one
+        // the notebook's env.info() prints for its launch (the design's constant wind, cited there).
+        // An hour off (a local time taken for UTC) moves it by 0.3 to 2 m/s or 7 to 40 deg on
+        // these days; the notebook prints two decimals and interpolates the levels its own way.
+        if (!r.weatherFile.isEmpty() && kWindFromEnvInfo.contains(f.id)) {
+            const double dDir = std::remainder(r.weatherWindFrom_deg - r.designWindFrom_deg, 360.0);
+            if (!(std::abs(r.weatherWindSpeed - r.designWindSpeed) <= kSurfaceWindTol_mps) ||
+                !(std::abs(dDir) <= kSurfaceWindTol_deg))
+                failures << QString("%1: the day's surface wind at %2 is %3 m/s from %4 deg, the "
+                                    "notebook's env.info() %5 m/s from %6 deg: is the launch time UTC?")
+                                .arg(f.id, r.launchTime)
+                                .arg(r.weatherWindSpeed, 0, 'f', 2).arg(r.weatherWindFrom_deg, 0, 'f', 2)
+                                .arg(r.designWindSpeed, 0, 'f', 2).arg(r.designWindFrom_deg, 0, 'f', 2);
+        }
 
         const double dl = rel(r.apogee, f.measured_m), dr = rel(f.rocketpy_m, f.measured_m);
         loftAbs.push_back(std::abs(dl));
@@ -747,15 +777,20 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
     out << "## In the day's weather\n\n"
         << "The flights whose launch day a weather file in `../shared/validation-inputs/weather/` "
            "covers, flown again in that day's weather: each design holds the ERA5 file RocketPy's "
-           "notebook flies (`<weather_file>`) and the notebook's launch hour "
-           "(`Environment(date=(year, month, day, hour))`, UTC, RocketPy's default time zone) as "
-           "`<launch_time_utc>`, and `loft-cli simulate` flies it as committed: temperature, "
+           "notebook flies (`<weather_file>`) and the notebook's launch hour in UTC as "
+           "`<launch_time_utc>` (`Environment(date=(year, month, day, hour))` is UTC unless the "
+           "notebook passes a `timezone`: the EuRoC notebooks pass \"Portugal\", UTC+1 in October, "
+           "and print the pair, e.g. Cavour's \"Launch Date: 2023-10-13 12:00:00 UTC | 2023-10-13 "
+           "13:00:00 Portugal\"; each design checks its hour by the surface wind and temperature "
+           "`loft-cli weather` reads there against the notebook's `env.info()`), and `loft-cli "
+           "simulate` flies it as committed: temperature, "
            "pressure and wind from the file's pressure levels over the site (bilinear in latitude "
            "and longitude, linear in time), the wind as altitude above the site elevation in place "
            "of the constant surface wind. The ISA column is the table above (`--weather none`). "
            "ERA5's geopotential is relative to mean sea level, the reference of the notebooks' "
-           "site elevations, so the two need no offset. The 2022 EuRoC file (Andromeda, Astra, "
-           "Erebus-11) and Hedy's have no design yet (Flights left out).\n\n"
+           "site elevations, so the two need no offset (Loft turns the geopotential height into "
+           "a geometric one; the two differ by 2.5 m at 4 km). Hedy's file has no design yet "
+           "(Flights left out).\n\n"
         << "Targets in the day's weather: mean |apogee error| at most " << 100 * kWeatherMeanTol
         << " %, every flight within " << int(100 * kWeatherApogeeTol)
         << " %. Reported here, not enforced by the test (see Reading below).\n\n"
