@@ -173,7 +173,12 @@ const FlightFacts kFacts[] = {
      "was not read here, so Juno III flies flat-plate fins and no flight of this document uses "
      "either. Loft flies the notebook's "
      "reshape of the thrust curve to 5.8 s and 8800 N s (the file holds 9252 N s) and its drag "
-     "factor 0.38 / 0.368 (C_D 0.38 at Mach 0.6)",
+     "factor 0.38 / 0.368 (C_D 0.38 at Mach 0.6). The recorded 3213 m is the top of a 0.4 s "
+     "spike in the altimeter's log (../shared/validation-inputs/flight-logs/juno3.csv, 3213.4 m "
+     "at 26.30 s of the file, between 3151.5 m at 26.00 s and 3171.2 m at 26.50 s): the log "
+     "stays between 3146 and 3176 m from 24.5 s to 27.1 s apart from it and a like dip to 3058 m at 24.75 s, "
+     "so the smooth apogee is 3150 to 3176 m, and Loft's is 2.6 to 3.4 % below that; "
+     "docs/flight-logs.md reads the rest of the log",
      "",
      true},    // SolidMotor(reshape_thrust_curve=(5.8, 8800)); factor = 0.38 /
                // juno.power_off_drag(0.6) "From CFD analysis", both drags *= factor (juno3.loft)
