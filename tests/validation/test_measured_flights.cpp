@@ -284,8 +284,9 @@ const FlightFacts kFacts[] = {
      {1, 920, 0.0665, 0.061, 1.25},
      NAN,      // custom_atmosphere without pressure or temperature: the standard atmosphere
      "nothing for the air (the test flies the standard atmosphere and a constant wind, as Loft "
-     "does); the N2O drains at its tank's own rate (Loft's propellant-mass curve, "
-     "defiance_propellant_mass.csv) with the fuel taken to burn with the thrust, and Loft holds "
+     "does); the propellant (N2O and fuel) leaves with the impulse as in RocketPy's HybridMotor, "
+     "not at the tank's prescribed 6.5 s drain, which would leave 19 % of the curve's impulse "
+     "to 0.47 kg of fuel (an exhaust velocity near 15000 m/s; defiance.loft), and Loft holds "
      "the propellant's CG where it is loaded while RocketPy lowers the liquid's as the tank "
      "drains; the team's drag file stops at Mach 0.5 and both hold its last C_D beyond",
      "",
@@ -303,9 +304,9 @@ const FlightFacts kFacts[] = {
      // motor.info(): "Grain Mass: 1.203 kg"
      {1, 920, 0.043, 0.0225, 0.31},
      1.174,    // env.info(): "Surface Air Density: 1.174 kg/m³" (reanalysis, 296.79 K)
-     "reanalysis weather of the day (297 K at the surface); the N2O drains at its tank's own rate "
-     "(Loft's propellant-mass curve, halcyon_propellant_mass.csv) with the fuel taken to burn with "
-     "the thrust, and Loft holds the propellant's CG where it is loaded while RocketPy lowers the "
+     "reanalysis weather of the day (297 K at the surface); the propellant (N2O and fuel) leaves "
+     "with the impulse as in RocketPy's HybridMotor (defiance.loft says why), "
+     "and Loft holds the propellant's CG where it is loaded while RocketPy lowers the "
      "liquid's as the tank drains; burn_time=5 cuts the team's curve, which runs to 9.81 s (Loft "
      "cuts it too); the team's drag files stop at Mach 0.8 (the flight reaches 0.83) and both "
      "hold their last C_D beyond",
@@ -667,7 +668,7 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
            "OpenRocket or CFD) and the numbers the notebook gives: the rocket's mass, CG and "
            "inertia without motor as the team measured them (rocket overrides), the motor's "
            "dry mass, propellant grains and their CG as the notebook's SolidMotor has them, or a "
-           "hybrid's propellant-mass curve (the design's `<motor>` element), the site elevation, the rail length, inclination and "
+           "hybrid's propellant mass (the design's `<motor>` element), the site elevation, the rail length, inclination and "
            "heading. The designs are `tests/validation/flights/*.loft` and hold everything their "
            "flight needs: every flight number below is what `loft-cli simulate "
            "tests/validation/flights/X.loft --json` prints (the test runs it on each design), and "
