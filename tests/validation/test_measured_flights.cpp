@@ -71,11 +71,12 @@ const QString kIndex = QStringLiteral("https://raw.githubusercontent.com/RocketP
 constexpr double kApogeeTol = 0.10;
 constexpr double kMeanTol = 0.04, kMedianTol = 0.035;
 constexpr double kWeatherApogeeTol = 0.08, kWeatherMeanTol = 0.03;
-// The designs whose constant wind is the surface wind the notebook's env.info() prints for the
-// day's weather at its launch hour (each design cites the line). NDRT's env.info() is commented
-// out; Juno III's file is not among the inputs.
-const QStringList kWindFromEnvInfo = {"bella_lui", "cavour", "genesis", "lince", "andromeda",
-                                      "astra", "erebus11", "halcyon"};
+// The designs whose constant wind is the surface wind the notebook prints for the day's weather
+// at its launch hour (each design cites the line): env.info(), or for NDRT, whose env.info() is
+// commented out, the Flight printout's frontal and lateral surface wind. Juno III's weather file
+// is not among the inputs.
+const QStringList kWindFromEnvInfo = {"bella_lui", "ndrt_2020", "cavour", "genesis", "lince",
+                                      "andromeda", "astra", "erebus11", "halcyon"};
 constexpr double kSurfaceWindTol_mps = 0.02, kSurfaceWindTol_deg = 0.1;
 
 // RocketPy's SolidMotor grains: `count` hollow cylinders of propellant.
@@ -610,7 +611,7 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
             failures << QString("%1: loft-cli apogee in the day's weather %2 m, in process %3 m")
                             .arg(f.id).arg(r.weatherApogee, 0, 'f', 6).arg(r.weatherInProcess, 0, 'f', 6);
         // The launch hour: the day's surface wind at the design's <launch_time_utc> must be the one
-        // the notebook's env.info() prints for its launch (the design's constant wind, cited there).
+        // the notebook prints for its launch (the design's constant wind, cited there).
         // An hour off (a local time taken for UTC) moves it by 0.3 to 2 m/s or 7 to 40 deg on
         // these days; the notebook prints two decimals and interpolates the levels its own way.
         if (!r.weatherFile.isEmpty() && kWindFromEnvInfo.contains(f.id)) {
@@ -618,7 +619,7 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
             if (!(std::abs(r.weatherWindSpeed - r.designWindSpeed) <= kSurfaceWindTol_mps) ||
                 !(std::abs(dDir) <= kSurfaceWindTol_deg))
                 failures << QString("%1: the day's surface wind at %2 is %3 m/s from %4 deg, the "
-                                    "notebook's env.info() %5 m/s from %6 deg: is the launch time UTC?")
+                                    "notebook's printout %5 m/s from %6 deg: is the launch time UTC?")
                                 .arg(f.id, r.launchTime)
                                 .arg(r.weatherWindSpeed, 0, 'f', 2).arg(r.weatherWindFrom_deg, 0, 'f', 2)
                                 .arg(r.designWindSpeed, 0, 'f', 2).arg(r.designWindFrom_deg, 0, 'f', 2);
@@ -787,9 +788,10 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
            "`<launch_time_utc>` (`Environment(date=(year, month, day, hour))` is UTC unless the "
            "notebook passes a `timezone`: the EuRoC notebooks pass \"Portugal\", UTC+1 in October, "
            "and print the pair, e.g. Cavour's \"Launch Date: 2023-10-13 12:00:00 UTC | 2023-10-13 "
-           "13:00:00 Portugal\"; each design checks its hour by the surface wind and temperature "
-           "`loft-cli weather` reads there against the notebook's `env.info()`), and `loft-cli "
-           "simulate` flies it as committed: temperature, "
+           "13:00:00 Portugal\"; the test checks each hour: the file's surface wind at the site then "
+           "must be the one the notebook prints, in `env.info()` or, for NDRT, in its Flight "
+           "printout, within 0.02 m/s and 0.1 deg), and `loft-cli simulate` flies it as "
+           "committed: temperature, "
            "pressure and wind from the file's pressure levels over the site (bilinear in latitude "
            "and longitude, linear in time), the wind as altitude above the site elevation in place "
            "of the constant surface wind. The ISA column is the table above (`--weather none`). "
