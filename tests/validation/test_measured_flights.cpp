@@ -340,6 +340,7 @@ struct FlightRun {
     double prop = NAN, launchMass = NAN;
     double apogee = NAN, vmax = NAN, mach = NAN, tApogee = NAN, railExit = NAN, margin = NAN;
     double adjustedApogee = NAN;                    // the files as recorded (diagnostic)
+    double asGivenApogee = NAN;                     // ISA, the tables' C_D as given at every angle (diagnostic)
     double inProcessApogee = NAN;                   // makeFlightSetup + simulateFlight here
     double isaDensity = NAN;
     bool flown = false;
@@ -531,6 +532,14 @@ FlightRun fly(const FlightFacts& f)
             run.weatherInProcess = rw.ok() ? rw.apogee_m : NAN;
         }
 
+        {
+            // Diagnostic: the tables' C_D used as given at every angle of attack (RocketPy's way).
+            Design g = isa;
+            g.options.props.set(SimulationOptions::DragTableAoa, SimulationOptions::TableAoaAsGiven);
+            const FlightResult rg = simulateFlight(makeFlightSetup(resolveDesign(g, nullptr, &w), {}, &w));
+            if (rg.ok())
+                run.asGivenApogee = rg.apogee_m;
+        }
         if (f.adjusted) {
             // Diagnostic: the team's files as recorded (no reshape, no drag factor).
             Design raw = d;
@@ -844,6 +853,47 @@ void TestMeasuredFlights::flightsMatchMeasuredApogees()
            "file's at every altitude, including on the rail (the profile at the site elevation, "
            "between the pressure levels around it; ERA5 extrapolates the levels below the ground), "
            "as RocketPy's is. No constant is tuned to close these gaps.\n\n";
+
+    out << "## Loft beside RocketPy\n\n"
+        << "Diagnostic, held to nothing: which modelling choice moves Loft toward or away from "
+           "RocketPy's own apogee on the same inputs. Flown in process on each design: ISA (the "
+           "first table above); the same with the tables' C_D used as given at every angle of attack "
+           "(`drag_table_aoa` `as_given`, RocketPy's way; Loft's default grows it with the angle as "
+           "the build-up does); and, where the design holds it, the day's weather. The power-on "
+           "table is flown with the motor burning in both programs; on these flights the teams' "
+           "power-off and power-on tables are the same file or the same numbers, except "
+           "Prometheus's (x 1.02), where flying the power-off table throughout moves the apogee "
+           "0.2 %.\n\n"
+        << "| flight | Loft, ISA (m) | tables as given | day's weather | RocketPy (m) | Loft in the notebook's air vs RocketPy |\n"
+        << "|---|---|---|---|---|---|\n";
+    for (const FlightRun& r : runs) {
+        if (!r.flown)
+            continue;
+        const double inNotebookAir = r.weatherFile.isEmpty() ? r.apogee : r.weatherApogee;
+        out << "| " << esc(r.f->title) << " | " << num(r.apogee) << " | "
+            << (std::isfinite(r.asGivenApogee) ? num(r.asGivenApogee) + " (" + pct(rel(r.asGivenApogee, r.apogee)) + ")" : QString("–"))
+            << " | "
+            << (r.weatherFile.isEmpty() ? QString("–") : num(r.weatherApogee) + " (" + pct(rel(r.weatherApogee, r.apogee)) + ")")
+            << " | " << num(r.f->rocketpy_m) << " | " << pct(rel(inNotebookAir, r.f->rocketpy_m))
+            << (r.weatherFile.isEmpty() ? QString(" (ISA)") : QString()) << " |\n";
+    }
+    double aoaMax = 0;
+    for (const FlightRun& r : runs)
+        if (r.flown && std::isfinite(r.asGivenApogee))
+            aoaMax = std::max(aoaMax, std::abs(rel(r.asGivenApogee, r.apogee)));
+    out << "\n"
+        << "Reading: the angle-of-attack choice moves no apogee by more than "
+        << QString::asprintf("%.2f %%", 100 * aoaMax)
+        << " (these flights fly at small angles), so Loft keeps growing the table with the angle, which is the "
+           "physical reading of an angle-zero C_D; the day's air moves every apogee by 1 to 2 %, "
+           "and with it Loft is within 0.2 % of RocketPy on Bella Lui, NDRT, Cavour, Lince, "
+           "Andromeda, Astra and Erebus-11. Of the rest: Prometheus's and Juno III's notebooks fly "
+           "reanalysis files that are not among the inputs (surface air 1.001 and 0.965 kg/m3 "
+           "against ISA's 1.069 and 1.060); Valetudo (both programs in ISA and no wind) and "
+           "Genesis (in the same weather) differ by 1.3 % and 1.0 %, unexplained; Halcyon by 0.4 %. "
+           "The hybrids' propellant leaves with the impulse as RocketPy's HybridMotor has it "
+           "(defiance.loft says why): Defiance's tank drained at its own 6.5 s rate instead, as "
+           "these designs flew before, gave 9482.9 m, 2.6 % above RocketPy.\n\n";
 
     out << "## Motor import\n\n"
         << "The total impulse and burn time Loft reads from each motor file, against the trapezoid "
