@@ -273,6 +273,10 @@ FlightResult Flight::fly(double t, FlightState y, FlightPhase phase)
         // step, and the descent's only events (an altitude deployment, the ground) are crossings
         // of an altitude that falls steadily under a recovery device.
         tol.maxStep = phase == FlightPhase::Descent ? 20 * s_->maxStep_s : s_->maxStep_s;
+        // Under a recovery device the attitude and angular momentum are frozen (3-DOF: the
+        // descent's derivative of them is 0): only position and velocity are integrated, with
+        // the same error norm and so the same steps (DormandPrince.h, frozen components).
+        tol.activeComponents = phase == FlightPhase::Descent ? state::Quaternion : 0;
         bool stop = false;
         // The integrator's last evaluation of a step is at the step's end (Dormand-Prince is
         // "first same as last"), where the observer needs the diagnostics: they are kept, and
@@ -282,6 +286,8 @@ FlightResult Flight::fly(double t, FlightState y, FlightPhase phase)
         FlightState lastY;
         FlightDiagnostics lastDiag;
         const auto rhs = [&](double tt, const FlightState& s) {
+            if (phase == FlightPhase::Descent)  // the observer takes no diagnostics there
+                return dyn_->derivative(phase, tt, s);
             lastT = tt;
             lastY = s;
             lastDiag = FlightDiagnostics();

@@ -16,6 +16,12 @@
 //    with no growth directly after a rejection. beta = 0 is the standard controller.
 //  - Starting step (when Tolerance::initialStep is 0): the algorithm of HNW I, Sect. II.4
 //    ("Starting step size"), one extra evaluation of f.
+//  - Frozen components (Tolerance::activeComponents = M < N): only the first M components are
+//    integrated; components M..N-1 keep their values of y0 through the whole call, whatever f
+//    returns for them (a reduced model inside a larger state: Loft's descent under a parachute,
+//    a point mass whose attitude no longer changes). The error norm stays the RMS over all N
+//    components, the frozen ones counting as exact (error 0): the same norm, hence the same
+//    steps, as integrating them with a derivative that is exactly 0, at a fraction of the cost.
 //  - Dense output: the order-4 continuous extension of HNW I, Sect. II.6, evaluated on demand
 //    from the stored stages (no per-step cost unless used).
 //  - Events: after every accepted step each g(t, y) is evaluated at the step end; a sign change
@@ -80,6 +86,7 @@ struct Tolerance {
     double facMax = 5.0;       // largest step ratio per step
     double beta = 0.04;        // PI-controller exponent; 0 = standard controller
     double eventTimeTol = 1e-9; // event times located to this (plus a few ulps of t)
+    int activeComponents = 0;   // 1..N: integrate the first ones, hold the rest (see above); 0: all N
 };
 
 enum class EventDirection { Rising, Falling, Any };
@@ -141,8 +148,12 @@ public:
         double w[dopri5::kStages];
         dopri5::denseWeights((t - tStep_) / hStep_, w);
         // w[1] is identically 0 (b_2 = 0 and no bubble term for stage 2).
-        return yStep_ + hStep_ * (w[0] * k_[0] + w[2] * k_[2] + w[3] * k_[3] + w[4] * k_[4]
-                                  + w[5] * k_[5] + w[6] * k_[6]);
+        const int m = active_;
+        State y = yStep_;
+        y.head(m) = yStep_.head(m) + hStep_ * (w[0] * k_[0].head(m) + w[2] * k_[2].head(m)
+                                               + w[3] * k_[3].head(m) + w[4] * k_[4].head(m)
+                                               + w[5] * k_[5].head(m) + w[6] * k_[6].head(m));
+        return y;
     }
     double stepBegin() const { return tStep_; }
     double stepEnd() const { return tValidEnd_; }
@@ -178,41 +189,71 @@ private:
             .matrix();
     }
 
+    // The integrated components of a state: all N as a fixed-size block (the full model), or
+    // the first active_ (frozen components, Tolerance::activeComponents). Element by element the
+    // arithmetic is the same either way; only its cost differs.
+    struct AllComponents {
+        template <class V>
+        auto operator()(V& v) const { return v.template head<N>(); }
+    };
+    struct FirstComponents {
+        int m;
+        template <class V>
+        auto operator()(V& v) const { return v.head(m); }
+    };
+
     // Stages 2..7 of a step of size h from (t, yStep_) with k_[0] = f(t, yStep_); writes
-    // k_[1..6] and yNew_. Returns false if anything came out non-finite.
-    template <class F>
-    bool attemptStep(F& f, double t, double h)
+    // k_[1..6] and yNew_ (its active components: the frozen ones were set at the start).
+    // Returns false if anything integrated came out non-finite.
+    template <class F, class Sel>
+    bool attemptStep(F& f, double t, double h, Sel s)
     {
         using namespace dopri5;
         const State& y = yStep_;
-        yTmp_ = y + h * (a[1][0] * k_[0]);
+        s(yTmp_) = s(y) + h * (a[1][0] * s(k_[0]));
         k_[1] = f(t + c[1] * h, static_cast<const State&>(yTmp_));
-        yTmp_ = y + h * (a[2][0] * k_[0] + a[2][1] * k_[1]);
+        s(yTmp_) = s(y) + h * (a[2][0] * s(k_[0]) + a[2][1] * s(k_[1]));
         k_[2] = f(t + c[2] * h, static_cast<const State&>(yTmp_));
-        yTmp_ = y + h * (a[3][0] * k_[0] + a[3][1] * k_[1] + a[3][2] * k_[2]);
+        s(yTmp_) = s(y) + h * (a[3][0] * s(k_[0]) + a[3][1] * s(k_[1]) + a[3][2] * s(k_[2]));
         k_[3] = f(t + c[3] * h, static_cast<const State&>(yTmp_));
-        yTmp_ = y + h * (a[4][0] * k_[0] + a[4][1] * k_[1] + a[4][2] * k_[2] + a[4][3] * k_[3]);
+        s(yTmp_) = s(y) + h * (a[4][0] * s(k_[0]) + a[4][1] * s(k_[1]) + a[4][2] * s(k_[2])
+                               + a[4][3] * s(k_[3]));
         k_[4] = f(t + c[4] * h, static_cast<const State&>(yTmp_));
-        yTmp_ = y + h * (a[5][0] * k_[0] + a[5][1] * k_[1] + a[5][2] * k_[2] + a[5][3] * k_[3]
-                         + a[5][4] * k_[4]);
+        s(yTmp_) = s(y) + h * (a[5][0] * s(k_[0]) + a[5][1] * s(k_[1]) + a[5][2] * s(k_[2])
+                               + a[5][3] * s(k_[3]) + a[5][4] * s(k_[4]));
         k_[5] = f(t + c[5] * h, static_cast<const State&>(yTmp_));
-        yNew_ = y + h * (a[6][0] * k_[0] + a[6][2] * k_[2] + a[6][3] * k_[3] + a[6][4] * k_[4]
-                         + a[6][5] * k_[5]);
+        s(yNew_) = s(y) + h * (a[6][0] * s(k_[0]) + a[6][2] * s(k_[2]) + a[6][3] * s(k_[3])
+                               + a[6][4] * s(k_[4]) + a[6][5] * s(k_[5]));
         k_[6] = f(t + h, static_cast<const State&>(yNew_));
-        // Every stage is checked: k_[1] has weight 0 in y1, so a non-finite k_[1] combined with a
-        // saturating f could otherwise go unnoticed.
-        bool finite = yNew_.allFinite();
-        for (int i = 1; i < dopri5::kStages && finite; ++i)
-            finite = k_[i].allFinite();
-        return finite;
+        // A non-finite stage makes anything it enters with a non-zero weight non-finite: k_[2..5]
+        // enter yNew_ (b_i != 0); k_[1] (b_2 = 0, and weight 0 in the error estimate) and k_[6]
+        // (b_7 = 0; with a fixed step no error estimate is formed) are checked themselves.
+        return s(yNew_).allFinite() && s(k_[1]).allFinite() && s(k_[6]).allFinite();
     }
 
-    double errorNorm(double h, const Tolerance& tol) const
+    template <class Sel>
+    double errorNorm(double h, const Tolerance& tol, Sel s) const
     {
         using namespace dopri5;
-        const State err = h * (e[0] * k_[0] + e[2] * k_[2] + e[3] * k_[3] + e[4] * k_[4]
-                               + e[5] * k_[5] + e[6] * k_[6]);
+        State err = State::Zero();  // frozen components: exact
+        s(err) = h * (e[0] * s(k_[0]) + e[2] * s(k_[2]) + e[3] * s(k_[3]) + e[4] * s(k_[4])
+                      + e[5] * s(k_[5]) + e[6] * s(k_[6]));
         return rms(err.cwiseQuotient(scale(tol, yStep_, yNew_)));
+    }
+
+    // A step attempt and its error norm (0 for a fixed step); false if non-finite.
+    template <class F>
+    bool attemptStepAndNorm(F& f, double t, double h, const Tolerance& tol, bool fixed, double& err)
+    {
+        bool ok;
+        if (active_ == N) {
+            ok = attemptStep(f, t, h, AllComponents{});
+            err = ok && !fixed ? errorNorm(h, tol, AllComponents{}) : 0.0;
+        } else {
+            ok = attemptStep(f, t, h, FirstComponents{active_});
+            err = ok && !fixed ? errorNorm(h, tol, FirstComponents{active_}) : 0.0;
+        }
+        return ok && std::isfinite(err);
     }
 
     // HNW I, Sect. II.4, "Starting step size": h0 from ||y0||/||f0||, one explicit Euler step to
@@ -222,11 +263,13 @@ private:
     {
         const State sc = scale(tol, yStep_, yStep_);
         const double d0 = rms(yStep_.cwiseQuotient(sc));
+        k_[0].tail(N - active_).setZero();  // frozen components do not move
         const double d1 = rms(k_[0].cwiseQuotient(sc));
         double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
         h0 = std::min(h0, hCap);
         yTmp_ = yStep_ + (dir * h0) * k_[0];
         k_[1] = f(t + dir * h0, static_cast<const State&>(yTmp_));
+        k_[1].tail(N - active_).setZero();
         ++evals;
         if (!k_[1].allFinite())
             return h0;
@@ -312,6 +355,7 @@ private:
     State yNew_ = State::Zero();  // candidate state at its end
     State yTmp_ = State::Zero();  // stage argument
     State atol_ = State::Zero();  // absolute tolerance of each component (Tolerance::atol/atolEach)
+    int active_ = N;              // components integrated (Tolerance::activeComponents)
     double tStep_ = 0;
     double hStep_ = 0;
     double tValidEnd_ = 0;
@@ -358,6 +402,11 @@ typename DormandPrince<N>::Outcome DormandPrince<N>::integrate(F&& f, double t0,
     if (!(tol.fixedStep >= 0) || !(tol.safety > 0) || !(tol.facMin > 0) || !(tol.facMax >= 1)
         || std::isnan(tol.maxStep) || !(tol.initialStep >= 0))
         return fail(message("invalid step-size control settings", t0, 0));
+    if (tol.activeComponents < 0 || tol.activeComponents > N)
+        return fail(message("activeComponents must be 0 (all) or 1 to the state size", t0, 0));
+    active_ = tol.activeComponents == 0 ? N : tol.activeComponents;
+    yTmp_ = y0;  // the frozen components of every stage argument and step end, set once
+    yNew_ = y0;
     for (const Event& ev : events)
         if (!ev.g)
             return fail(message("event without a function", t0, 0));
@@ -427,13 +476,9 @@ typename DormandPrince<N>::Outcome DormandPrince<N>::integrate(F&& f, double t0,
             }
         }
 
-        bool ok = attemptStep(f, t, h);
-        out.evaluations += 6;
         double err = 0;
-        if (ok && !fixed) {
-            err = errorNorm(h, tol);
-            ok = std::isfinite(err);
-        }
+        bool ok = attemptStepAndNorm(f, t, h, tol, fixed, err);
+        out.evaluations += 6;
         if (!ok) {
             ++out.rejected;
             ++nonFiniteStreak;
