@@ -606,6 +606,41 @@ private slots:
         QVERIFY(out.y.allFinite());
     }
 
+    void frozenComponentsHoldAndKeepTheSteps()
+    {
+        // activeComponents = 2 of a 3-state: the oscillator in (x, v) and a third component held
+        // at its start although f gives it a derivative. Against the same oscillator with that
+        // derivative exactly 0 integrated in full: the same steps and, component by component,
+        // the same numbers (the error norm is the RMS over all 3, the frozen one exact), and the
+        // closed form of the oscillator to the tolerance.
+        using DP3 = DormandPrince<3>;
+        const double omega = 2.0;
+        const auto full = [omega](double, const DP3::State& y) { return DP3::State(y[1], -omega * omega * y[0], 0.0); };
+        const auto pushed = [omega](double, const DP3::State& y) { return DP3::State(y[1], -omega * omega * y[0], 7.0); };
+        Tolerance tol;
+        tol.rtol = 1e-7;
+        tol.atol = 1e-9;
+        const DP3::State y0(1.0, 0.5, 3.25);
+        DP3 a, b;
+        const auto ra = a.integrate(full, 0.0, y0, 4.0, tol);
+        tol.activeComponents = 2;
+        const auto rb = b.integrate(pushed, 0.0, y0, 4.0, tol);
+        QVERIFY(!ra.failed && !rb.failed);
+        QCOMPARE(rb.steps, ra.steps);
+        QCOMPARE(rb.rejected, ra.rejected);
+        QCOMPARE(rb.y[0], ra.y[0]);
+        QCOMPARE(rb.y[1], ra.y[1]);
+        QCOMPARE(rb.y[2], 3.25);
+        QCOMPARE(b.interpolate(0.5 * (b.stepBegin() + b.stepEnd()))[2], 3.25);
+        const DP2::State exact = Oscillator{omega}.exact(4.0, 1.0, 0.5);
+        LOFT_COMPARE_ABS(rb.y[0], exact[0], 1e-5);
+        LOFT_COMPARE_ABS(rb.y[1], exact[1], 1e-5);
+        tol.activeComponents = 4;  // more than the state holds
+        QVERIFY(b.integrate(full, 0.0, y0, 4.0, tol).failed);
+        tol.activeComponents = -1;
+        QVERIFY(b.integrate(full, 0.0, y0, 4.0, tol).failed);
+    }
+
     void badInputFails()
     {
         const auto decay = [](double, const DP1::State& y) { return DP1::State(-y[0]); };
