@@ -129,10 +129,15 @@ AeroCoefficients AeroModel::evaluate(const FlightCondition& c) const
     // --- pitch damping (eq. 3.59-3.60), proportional to (omega / v)^2 ---
     if (c.pitchRate_radps != 0 && std::isfinite(c.pitchRate_radps)) {
         const double w = c.pitchRate_radps / std::max(speed, 1e-3);
-        const double cg = c.cg_m >= 0 ? c.cg_m : 0.5 * geometry_.length_m;
-        out.cmDamping = buildUp_.pitchDampingFactor(cg) * w * w;
+        const double factor = c.pitchDampingFactor >= 0 ? c.pitchDampingFactor : pitchDampingFactor(c.cg_m);
+        out.cmDamping = factor * w * w;
     }
     return out;
+}
+
+double AeroModel::pitchDampingFactor(double cg_m) const
+{
+    return buildUp_.pitchDampingFactor(cg_m >= 0 ? cg_m : 0.5 * geometry_.length_m);
 }
 
 std::vector<ComponentAero> AeroModel::contributions(double mach, double alpha) const

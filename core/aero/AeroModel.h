@@ -26,6 +26,8 @@ struct FlightCondition {
     double rollRate_radps = 0;  // about the long axis
     double pitchRate_radps = 0; // magnitude of the transverse angular rate (pitch/yaw combined)
     double cg_m = -1;           // CG from the nose tip, for the pitch damping arms; < 0: half the length
+    double pitchDampingFactor = -1; // >= 0: AeroModel::pitchDampingFactor(cg_m), from a caller that keeps
+                                    // it while the CG stays put; < 0: computed by evaluate
 };
 
 struct AeroCoefficients {     // all referenced to geometry.referenceArea_m2() and referenceLength_m()
@@ -54,6 +56,10 @@ public:
 
     // Hot path: no allocation, about 0.1 us of CPU per call.
     AeroCoefficients evaluate(const FlightCondition& c) const;
+    // The pitch damping moment per (pitch rate / airspeed)^2 about a CG at cg_m (< 0: half the
+    // length), techdoc eqs. 3.59-3.60: what evaluate multiplies by (omega / v)^2. It depends on
+    // the CG only, which stops moving at burnout, so a flight computes it once per CG.
+    double pitchDampingFactor(double cg_m) const;
 
     // Per body segment and fin set (computed directly, not from the tables).
     std::vector<ComponentAero> contributions(double mach, double alpha_rad) const;

@@ -28,6 +28,14 @@ FlightDynamics::FlightDynamics(const FlightSetup& setup)
     spentTime_ = setup.lastBurnoutTime();
     spentMass_ = setup.massAt(spentTime_ + setup.perturbation.burnTimeScale);
     normalGravity_ = normalGravity(setup.latitude_deg);
+    // Motor::thrust is 0 past the curve's last point, i.e. for (t - ignition) / scale beyond the
+    // burn time: past the last burnout by more than rounding (1e-9 relative) for every motor.
+    thrustEnd_ = spentTime_ + 1e-9 * std::max(1.0, std::abs(spentTime_));
+}
+
+double FlightDynamics::thrustAt(double t) const
+{
+    return t > thrustEnd_ ? 0.0 : s_.thrust(t);
 }
 
 MassProperties FlightDynamics::massAt(double t) const
@@ -98,7 +106,7 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
     Vec3 w;
     airAndWind(p.z(), t, air, w);
     const double g = gravityAt(s_.siteElevation_m + p.z());
-    const double thrust = s_.thrust(t);
+    const double thrust = thrustAt(t);
     const Vec3 vRel = v - w;
     const double V = vRel.norm();
     const double vAlong = vRel.dot(rail_);
@@ -150,7 +158,7 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
     Vec3 w;
     airAndWind(p.z(), t, air, w);
     const double g = gravityAt(altMsl);
-    const double thrust = s_.thrust(t);
+    const double thrust = thrustAt(t);
     const Vec3 vRel = v - w;
     const double V = vRel.norm();
     const Vec3 axis = R.col(0);  // body x in world
@@ -181,6 +189,11 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         fc.rollRate_radps = rollRate;
         fc.pitchRate_radps = omegaPerp.norm();
         fc.cg_m = m.cg_m;  // pitch damping is about the CG (techdoc 3.2.3)
+        if (m.cg_m != dampingCg_) {  // the factor depends on the CG alone: after burnout, once
+            dampingCg_ = m.cg_m;
+            dampingFactor_ = s_.aero->pitchDampingFactor(m.cg_m);
+        }
+        fc.pitchDampingFactor = dampingFactor_;
         const AeroCoefficients ac = s_.aero->evaluate(fc);
         const double qA = 0.5 * air.density_kgm3 * V * V * s_.geometry.referenceArea_m2();
         const double refLen = s_.geometry.referenceLength_m();

@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include <limits>
+
 namespace loft {
 
 // Where each quantity sits in FlightState.
@@ -69,6 +71,7 @@ private:
     // setup.massAt(t) and setup.gravityAt(altitude), the same values, with what does not change
     // during the flight computed once.
     MassProperties massAt(double t) const;
+    double thrustAt(double t) const;
     double gravityAt(double altitudeMsl_m) const;
     // The air at altitude z above the rail's foot and the wind there at time t (world frame),
     // from the flight's AltitudeTable.
@@ -79,7 +82,10 @@ private:
     double descentCdA_ = 0;
     MassProperties spentMass_;  // the mass once every motor is spent
     double spentTime_ = 0;      // from then on
+    double thrustEnd_ = 0;      // past this no motor thrusts (spentTime_ and a margin for rounding)
     double normalGravity_ = 0;  // at the site's latitude
+    mutable double dampingCg_ = std::numeric_limits<double>::quiet_NaN();  // CG of dampingFactor_ (NaN: none yet)
+    mutable double dampingFactor_ = 0;   // AeroModel::pitchDampingFactor(dampingCg_)
     mutable AltitudeTable altitudeTable_;  // fills itself as the flight climbs (one flight, one thread)
 };
 
