@@ -5,16 +5,9 @@
 
 namespace loft {
 
-namespace {
-// Run-in length: the slowest filter pole must have decayed to nothing. For up to a few poles
-// the impulse response falls below 1e-12 of its start within a few hundred samples; 4096 also
-// covers filters with many poles well enough for a stationary start.
-constexpr int kRunIn = 4096;
-} // namespace
-
-double PinkNoise::stationaryStandardDeviation(const std::vector<double>& a)
+std::vector<double> PinkNoise::impulseResponse(const std::vector<double>& a)
 {
-    // Impulse response h of 1 / (1 + a_1 z^-1 + ... + a_P z^-P); variance = sum h_n^2.
+    // h of 1 / (1 + a_1 z^-1 + ... + a_P z^-P).
     const size_t p = a.size();
     std::vector<double> h;
     double sum = 0;
@@ -28,7 +21,54 @@ double PinkNoise::stationaryStandardDeviation(const std::vector<double>& a)
         if (n > 64 && std::abs(x) < 1e-9 * std::sqrt(sum) && std::abs(h[n - 1]) < 1e-9 * std::sqrt(sum))
             break;
     }
+    return h;
+}
+
+double PinkNoise::stationaryStandardDeviation(const std::vector<double>& a)
+{
+    // Variance = sum h_n^2.
+    double sum = 0;
+    for (double x : impulseResponse(a))
+        sum += x * x;
     return std::sqrt(sum);
+}
+
+std::vector<double> PinkNoise::autocovariances(const std::vector<double>& a)
+{
+    const std::vector<double> h = impulseResponse(a);
+    std::vector<double> gamma(a.size(), 0.0);
+    for (size_t k = 0; k < gamma.size(); ++k)
+        for (size_t n = 0; n + k < h.size(); ++n)
+            gamma[k] += h[n] * h[n + k];
+    return gamma;
+}
+
+void PinkNoise::startStationary(const std::vector<double>& gamma)
+{
+    // history_ = L z with L L^T = C, C_ij = gamma_|i-j| (the covariance of x_{n-1} .. x_{n-P},
+    // the same forward and backward in time), z independent unit Gaussian deviates.
+    const size_t p = gamma.size();
+    std::vector<double> l(p * p, 0.0);  // Cholesky factor, row-major lower triangle
+    for (size_t i = 0; i < p; ++i) {
+        for (size_t j = 0; j <= i; ++j) {
+            double v = gamma[i - j];
+            for (size_t k = 0; k < j; ++k)
+                v -= l[i * p + k] * l[j * p + k];
+            if (i == j)
+                l[i * p + i] = std::sqrt(std::max(v, 0.0));  // rounding can leave a tiny negative
+            else
+                l[i * p + j] = l[j * p + j] > 0 ? v / l[j * p + j] : 0.0;
+        }
+    }
+    std::vector<double> z(p);
+    for (double& x : z)
+        x = gaussian();
+    for (size_t i = 0; i < p; ++i) {
+        double x = 0;
+        for (size_t k = 0; k <= i; ++k)
+            x += l[i * p + k] * z[k];
+        history_[i] = x;
+    }
 }
 
 PinkNoise::PinkNoise(double alpha, int poles, uint64_t seed) : rng_(seed)
@@ -42,9 +82,9 @@ PinkNoise::PinkNoise(double alpha, int poles, uint64_t seed) : rng_(seed)
         a_.push_back(ak);
     }
     history_.assign(a_.size(), 0.0);
-    rawSigma_ = stationaryStandardDeviation(a_);
-    for (int i = 0; i < kRunIn; ++i)
-        next();
+    const std::vector<double> gamma = autocovariances(a_);
+    rawSigma_ = std::sqrt(gamma[0]);  // = stationaryStandardDeviation(a_), the same sum
+    startStationary(gamma);
 }
 
 double PinkNoise::gaussian()

@@ -10,8 +10,14 @@
 //
 // Deterministic: the white noise comes from std::mt19937_64 with the given seed, turned into
 // Gaussian deviates by the Marsaglia polar method written here (std::normal_distribution is
-// implementation-defined and would differ between standard libraries). The filter state is run
-// in for a number of samples before the first output so that the sequence starts stationary.
+// implementation-defined and would differ between standard libraries). The sequence starts
+// stationary: the filter's P past outputs are drawn from their stationary distribution, the
+// zero-mean Gaussian whose covariance is the Toeplitz matrix of the autocovariances
+// gamma_0 .. gamma_{P-1} (gamma_k = sum_n h_n h_{n+k}, h the impulse response), as P Gaussian
+// deviates times its Cholesky factor. That is exact for a linear filter driven by Gaussian noise
+// (Brockwell & Davis, Time Series: Theory and Methods, 2nd ed., Sect. 3.3 and 5.1), where a
+// run-in only approaches it; until issue 16's third round a run-in of 4096 samples was used, so a
+// seed gives another (equally distributed) realisation than it did before.
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -30,9 +36,17 @@ public:
 
     // Standard deviation of the unnormalised filter output for unit white noise.
     static double stationaryStandardDeviation(const std::vector<double>& a);
+    // Autocovariances gamma_0 .. gamma_{P-1} of the unnormalised output for unit white noise
+    // (gamma_0 is the square of stationaryStandardDeviation).
+    static std::vector<double> autocovariances(const std::vector<double>& a);
 
 private:
     double gaussian();
+    // The impulse response of the filter, until its tail no longer matters at double precision.
+    static std::vector<double> impulseResponse(const std::vector<double>& a);
+    // Draws history_ from the stationary distribution of the filter's past outputs, given
+    // their autocovariances.
+    void startStationary(const std::vector<double>& gamma);
 
     std::mt19937_64 rng_;
     std::vector<double> a_;        // a_1 .. a_P

@@ -305,6 +305,49 @@ private slots:
         LOFT_COMPARE_ABS(slope, -5.0 / 3.0, 0.3);
     }
 
+    void pinkNoiseStartsStationary()
+    {
+        // The filter's autocovariances against the closed forms for unit white noise (Brockwell &
+        // Davis, Time Series: Theory and Methods, 2nd ed., ex. 3.3.5; AR(p) written as
+        // x_n = phi_1 x_{n-1} + ... + w_n, phi_k = -a_k): AR(1) gamma_0 = 1 / (1 - phi^2);
+        // AR(2) gamma_0 = (1 - phi_2) / ((1 + phi_2) ((1 - phi_2)^2 - phi_1^2)),
+        // gamma_1 = phi_1 gamma_0 / (1 - phi_2).
+        const double alpha = WindModel::kTurbulenceAlpha;
+        {
+            const std::vector<double> a = PinkNoise(alpha, 1, 1).coefficients();
+            const double phi = -a[0];
+            LOFT_COMPARE_REL(PinkNoise::autocovariances(a)[0], 1.0 / (1.0 - phi * phi), 1e-12);
+        }
+        const PinkNoise two(alpha, 2, 1);
+        const std::vector<double>& a = two.coefficients();
+        const double p1 = -a[0], p2 = -a[1];
+        const double g0 = (1 - p2) / ((1 + p2) * ((1 - p2) * (1 - p2) - p1 * p1));
+        const double g1 = p1 * g0 / (1 - p2);
+        const std::vector<double> gamma = PinkNoise::autocovariances(a);
+        LOFT_COMPARE_REL(gamma[0], g0, 1e-12);
+        LOFT_COMPARE_REL(gamma[1], g1, 1e-12);
+        LOFT_COMPARE_REL(two.rawStandardDeviation(), std::sqrt(g0), 1e-12);
+
+        // The first two outputs of many seeds have the stationary statistics: unit variance and
+        // the lag-1 correlation gamma_1 / gamma_0 (0.78). A filter started at rest would give a
+        // first variance of 1 / gamma_0 (0.20). Standard errors over 20000 seeds: mean 0.007,
+        // variance 0.01, correlation (1 - rho^2) / sqrt(n) = 0.003; the bounds are 5 of them.
+        const int n = 20000;
+        double s0 = 0, s00 = 0, s11 = 0, s01 = 0;
+        for (int seed = 0; seed < n; ++seed) {
+            PinkNoise noise(alpha, WindModel::kTurbulencePoles, static_cast<uint64_t>(seed) * 7919 + 3);
+            const double x0 = noise.next(), x1 = noise.next();
+            s0 += x0;
+            s00 += x0 * x0;
+            s11 += x1 * x1;
+            s01 += x0 * x1;
+        }
+        LOFT_COMPARE_ABS(s0 / n, 0.0, 0.035);
+        LOFT_COMPARE_ABS(s00 / n, 1.0, 0.05);
+        LOFT_COMPARE_ABS(s11 / n, 1.0, 0.05);
+        LOFT_COMPARE_ABS(s01 / std::sqrt(s00 * s11), g1 / g0, 0.015);
+    }
+
     void turbulenceIsTheSeriesInsideAndMirrored()
     {
         // The series is the pink noise's output, sample k at t = k dt: inside the series
