@@ -56,7 +56,8 @@ loft_add_domain(report     DEPS loft_montecarlo loft_io pugixml::pugixml)
 # zipcmp/zipmerge tools, which libzip-dev does not install.
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 loft_add_domain(ork        DEPS loft_model loft_motor pugixml::pugixml ZLIB::ZLIB PkgConfig::LIBZIP)
-loft_add_domain(files      DEPS loft_ork loft_io)
+# Saving as .ork turns a weather file's profile into the wind and site air OpenRocket holds.
+loft_add_domain(files      DEPS loft_ork loft_io loft_weather)
 # Measured flights: altimeter and GPS logs (CSV) read into SI samples from liftoff.
 loft_add_domain(flightlog  DEPS loft_util)
 # A simulated flight beside a measured one, and the fit of a design's factors to a log.

@@ -1,6 +1,7 @@
 #include "DesignDocument.h"
 
 #include "files/DesignFiles.h"
+#include "files/DesignPaths.h"
 #include "model/FinSet.h"
 #include "model/Simulations.h"
 #include "motor/ResolveMotor.h"
@@ -116,8 +117,15 @@ void DesignDocument::open(const QString& path, QStringList* warnings)
 
 void DesignDocument::save(const QString& path)
 {
-    design_->sourcePath = path.toStdString();
+    // saveDesign writes the design's files as named from `path`'s folder (files/DesignPaths.h);
+    // the document then names them so too, so that it reads them as the saved file does.
     saveDesign(*design_, path.toStdString());
+    const bool moved = !design_->sourcePath.empty()
+                       && QFileInfo(QString::fromStdString(design_->sourcePath)).absolutePath()
+                              != QFileInfo(path).absolutePath();
+    rebaseDesignPaths(*design_, path.toStdString());
+    if (moved)
+        emit changed(ChangeConditions | ChangeOptions | ChangeMotor);  // the path fields' text
     if (filePath_ != path) {
         filePath_ = path;
         importedFrom_.clear();
@@ -298,6 +306,13 @@ void DesignDocument::setLaunchTime(double unixTime_s)
 {
     Batch batch(this, ChangeConditions);
     design_->conditions.launchTime_s = unixTime_s;
+}
+
+void DesignDocument::setLaunchWindow(double start_s, double end_s)
+{
+    Batch batch(this, ChangeConditions);
+    design_->conditions.launchWindowStart_s = start_s;
+    design_->conditions.launchWindowEnd_s = end_s;
 }
 
 void DesignDocument::setTablePath(TablePath which, const std::string& path)

@@ -10,7 +10,6 @@
 #include "flightlog/FlightLog.h"
 
 #include <cstdio>
-#include <filesystem>
 #include <ostream>
 
 namespace loft::cli {
@@ -28,7 +27,7 @@ const std::string& help()
         "Options:\n"
         "  --fit WHAT                    cd_scale (default), thrust_scale or both\n"
         "  --out FILE                    write the calibrated design (.loft); the files the design names\n"
-        "                                are written as it names them, relative to FILE's folder\n"
+        "                                by relative paths are named from FILE's folder\n"
         "  --json                        print one JSON object\n"
         + flightOptionsHelp()
         + "\nExit status: 0 success, 1 the flight could not be simulated, 2 bad usage or input.\n";
@@ -63,13 +62,8 @@ int runCalibrate(const std::vector<std::string>& argv, std::ostream& out, std::o
         return FlightFailed;
     }
     const CalibrationResult r = calibrateToLog(design, log, fit);
-    if (const auto path = args.value("out")) {
-        namespace fs = std::filesystem;
-        if (fs::absolute(*path).parent_path() != fs::absolute(args.positional()[0]).parent_path())
-            err << "warning: " << *path << " is not in the design's folder: the files the design names "
-                << "relative to its folder are not rebased\n";
-        saveDesign(r.calibrated, *path);
-    }
+    if (const auto path = args.value("out"))
+        saveDesign(r.calibrated, *path);  // its relative paths rebased to FILE's folder
     const double apogee = log.altitude_m[log.apogeeIndex()];
     if (args.flag("json")) {
         JsonWriter w(out);

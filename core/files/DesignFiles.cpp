@@ -1,6 +1,8 @@
 #include "files/DesignFiles.h"
 
+#include "files/DesignPaths.h"
 #include "files/FileKind.h"
+#include "files/WeatherForOrk.h"
 #include "io/LoftFile.h"
 #include "model/Simulations.h"
 #include "ork/OrkFile.h"
@@ -113,10 +115,21 @@ Design openDesign(const std::string& path, Warnings* warnings, const std::string
 
 void saveDesign(const Design& design, const std::string& path, Warnings* warnings)
 {
-    if (lowerExtension(path) == "ork")
-        writeOrkFile(design, path, warnings, design.motor.get());
-    else
-        writeLoftFile(design, path);
+    // The file names the design's files from its own folder.
+    Design placed(design);
+    rebaseDesignPaths(placed, path);
+    if (lowerExtension(path) != "ork") {
+        writeLoftFile(placed, path);
+        return;
+    }
+    // The design's own conditions are the active simulation's; the others' are in the list.
+    for (size_t i = 0; i < std::max<size_t>(1, placed.simulations.size()); ++i) {
+        const bool active = placed.simulations.empty() || static_cast<int>(i) == placed.activeSimulation;
+        const std::string name = placed.simulations.empty() ? std::string("Simulation 1") : placed.simulations[i].name;
+        weatherAsOrkConditions(active ? placed.conditions : placed.simulations[i].conditions, placed.sourcePath, name,
+                               warnings);
+    }
+    writeOrkFile(placed, path, warnings, placed.motor.get());
 }
 
 } // namespace loft

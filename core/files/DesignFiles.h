@@ -19,7 +19,9 @@ Design openDesign(const std::string& path, Warnings* warnings = nullptr,
                   const std::string& simulation = {});
 
 // Saves as .loft, or as an OpenRocket design (plain XML, format 1.8) when the path ends in .ork;
-// `warnings` lists what the .ork format cannot hold.
+// `warnings` lists what the .ork format cannot hold. The relative paths of the files the design
+// names are written as seen from `path`'s folder (rebaseDesignPaths, files/DesignPaths.h), so
+// the saved file opens and flies as the design did from its own place.
 void saveDesign(const Design& design, const std::string& path, Warnings* warnings = nullptr);
 
 } // namespace loft

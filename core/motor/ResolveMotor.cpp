@@ -106,26 +106,37 @@ Motor resolveMotor(const std::string& fileOrIdText)
     return fromLibrary(fileOrId);
 }
 
+std::optional<MotorFileReference> motorFileOf(const std::string& refText, const std::string& designPath)
+{
+    const std::string ref(trim(refText));
+    if (ref.empty())
+        return std::nullopt;
+    if (isFile(resolveBeside(ref, designPath)))
+        return MotorFileReference{ref, ""};
+    const auto hash = ref.rfind('#');
+    const std::string filePart = hash == std::string::npos ? ref : ref.substr(0, hash);
+    const std::string designation = hash == std::string::npos ? std::string() : ref.substr(hash + 1);
+    if (hash != std::string::npos && isFile(resolveBeside(filePart, designPath)))
+        return MotorFileReference{filePart, designation};
+    if (ref.rfind('@') != std::string::npos || !looksLikePath(filePart))
+        return std::nullopt;  // a library id ("id@source" included)
+    return MotorFileReference{filePart, designation};
+}
+
 Motor resolveMotorReference(const std::string& refText, const std::string& designPath)
 {
     const std::string ref(trim(refText));
     if (ref.empty())
         throw InputError({designPath, 0, "motor"}, "no motor given");
-    const std::string whole = resolveBeside(ref, designPath);
-    if (isFile(whole))
-        return fromFile(whole, "");
-    const auto hash = ref.rfind('#');
-    const std::string filePart = hash == std::string::npos ? ref : ref.substr(0, hash);
-    const std::string file = resolveBeside(filePart, designPath);
-    if (hash != std::string::npos && isFile(file))
-        return fromFile(file, ref.substr(hash + 1));
-    if (ref.rfind('@') != std::string::npos)
+    const std::optional<MotorFileReference> named = motorFileOf(ref, designPath);
+    if (!named)
         return fromLibrary(ref);
-    if (looksLikePath(filePart))
-        throw InputError({designPath, 0, "motor"},
-                         "no motor file '" + file + "'"
-                             + (designPath.empty() ? "" : " (a motor file is looked for beside the design)"));
-    return fromLibrary(ref);
+    const std::string file = resolveBeside(named->file, designPath);
+    if (isFile(file))
+        return fromFile(file, named->designation);
+    throw InputError({designPath, 0, "motor"},
+                     "no motor file '" + file + "'"
+                         + (designPath.empty() ? "" : " (a motor file is looked for beside the design)"));
 }
 
 } // namespace loft

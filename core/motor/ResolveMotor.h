@@ -4,6 +4,7 @@
 // reference a design holds (sim/ResolvedDesign.h).
 #include "motor/MotorLibrary.h"
 
+#include <optional>
 #include <string>
 
 namespace loft {
@@ -15,5 +16,15 @@ namespace loft {
 // a library id. Throws InputError naming `designPath` (field "motor") for a missing file, the
 // motor file for a bad one.
 Motor resolveMotorReference(const std::string& ref, const std::string& designPath);
+
+// The motor file a design's reference names, by the rules above: `file` as the reference writes
+// it (relative to the design's folder, or absolute), `designation` what follows its '#' (empty
+// for none). Nothing for a library id (or an empty reference). A path whose file is missing is
+// still a file reference. Used to re-express the reference from another folder (files/DesignPaths.h).
+struct MotorFileReference {
+    std::string file;
+    std::string designation;
+};
+std::optional<MotorFileReference> motorFileOf(const std::string& ref, const std::string& designPath);
 
 } // namespace loft

@@ -14,6 +14,7 @@
 #include "model/Transition.h"
 #include "motor/ResolveMotor.h"
 #include "util/AtomicFile.h"
+#include "util/UtcTime.h"
 
 #include <pugixml.hpp>
 
@@ -433,6 +434,14 @@ void Writer::simulation(pugi::xml_node sims, const Config& config)
     }
     if (!lc.atmosphereTable.empty())
         warn("atmosphere", config.name + ": OpenRocket has no sounding table: the standard atmosphere is written");
+    if (!lc.weatherFile.empty())
+        warn("weather_file", config.name + ": OpenRocket has no weather file: '" + lc.weatherFile
+                                 + "' is not written; the site and the wind above are");
+    if (!std::isnan(lc.launchTime_s))
+        warn("launch_time_utc", config.name + ": OpenRocket has no launch time: " + formatUtcTime(lc.launchTime_s)
+                                    + " is not written");
+    if (lc.hasLaunchWindow())
+        warn("launch_time_window", config.name + ": OpenRocket has no Monte Carlo launch window: it is not written");
     number(c, "timestep", 0.05);
     number(c, "maxtime", config.settings.options.get(SimulationOptions::MaxTime));
 }

@@ -11,7 +11,9 @@
 // (rod, wind, site, ISA or site atmosphere) of every simulation of the design's list, each as a
 // motor configuration and a simulation of its name (the active one the default configuration). Loft-only settings (integrator
 // tolerance, drag model choice, Monte Carlo dispersions, wind levels' turbulence, inertia
-// overrides) have no OpenRocket element and are listed as warnings.
+// overrides, the weather file, launch time and Monte Carlo launch window) have no OpenRocket
+// element and are listed as warnings (saveDesign, files/DesignFiles.h, first turns a weather
+// file's profile into what OpenRocket holds).
 //
 // Units as in OpenRocket files: SI, angles in degrees except the wind direction (radians).
 // A motor reference that does not resolve is left out with a warning. Throws InputError if the

@@ -6,6 +6,7 @@
 #include "io/LoftXmlContext.h"
 #include "model/Assembly.h"
 #include "util/AtomicFile.h"
+#include "util/UtcTime.h"
 
 #include <cmath>
 #include <cstring>
@@ -144,6 +145,17 @@ void writeReportDesign(pugi::xml_node root, const Design& d)
     }
     if (!d.conditions.atmosphereTable.empty())
         setReportText(cond.append_child("atmosphere_table"), "path", d.conditions.atmosphereTable);
+    // The day's weather the flight flew: the file, the instant and the Monte Carlo window (the
+    // site is the latitude, longitude and elevation properties above).
+    if (!d.conditions.weatherFile.empty())
+        setReportText(cond.append_child("weather_file"), "path", d.conditions.weatherFile);
+    if (std::isfinite(d.conditions.launchTime_s))
+        setReportText(cond.append_child("launch_time"), "utc", formatUtcTime(d.conditions.launchTime_s));
+    if (d.conditions.hasLaunchWindow()) {
+        pugi::xml_node w = cond.append_child("launch_time_window");
+        setReportText(w, "start_utc", formatUtcTime(d.conditions.launchWindowStart_s));
+        setReportText(w, "end_utc", formatUtcTime(d.conditions.launchWindowEnd_s));
+    }
 
     pugi::xml_node sim = root.append_child("simulation");
     writeReportProperties(sim, d.options.props);

@@ -88,6 +88,35 @@ private slots:
         QVERIFY(std::abs(parseObject(again.out)["ascent_rms_m"].toDouble() - o["ascent_rms_m"].toDouble()) < 0.5);
     }
 
+    // Issue 13: --out in another folder rebases the design's relative paths (motor file, drag
+    // tables, weather file), so the written design flies from there as it does beside the design.
+    void calibrateOutElsewhereFliesTheSame()
+    {
+        QTemporaryDir dir;
+        const QString beside = QString(LOFT_SOURCE_DIR) + "/tests/validation/flights/calibrated-test-beside.loft";
+        const QString elsewhere = dir.filePath("sub/calibrated.loft");
+        QVERIFY(QDir(dir.path()).mkpath("sub"));
+        QCOMPARE(cli({"calibrate", kBellaDesign, kBellaLog, "--out", beside}).exitCode, 0);
+        const auto r = cli({"calibrate", kBellaDesign, kBellaLog, "--out", elsewhere});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(!r.err.contains("not rebased"), r.err.constData());
+        const auto here = cli({"simulate", beside, "--json"});
+        const auto there = cli({"simulate", elsewhere, "--json"});
+        QFile::remove(beside);
+        QCOMPARE(here.exitCode, 0);
+        QVERIFY2(there.exitCode == 0, there.err.constData());
+        const double a = parseObject(here.out)["apogee_m"].toDouble();
+        QVERIFY(a > 100);
+        QCOMPARE(parseObject(there.out)["apogee_m"].toDouble(), a);
+        QCOMPARE(parseObject(there.out)["flight_time_s"].toDouble(), parseObject(here.out)["flight_time_s"].toDouble());
+        // The weather file is named from the new folder, not as the design wrote it.
+        QFile f(elsewhere);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        QVERIFY(text.contains("shared/validation-inputs/weather/bella_lui_weather_data_ERA5.nc"));
+        QVERIFY(!text.contains("<weather_file>../../../../shared/"));
+    }
+
     void badInput()
     {
         QTemporaryDir dir;

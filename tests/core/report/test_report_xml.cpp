@@ -4,6 +4,8 @@
 #include "io/LoftFile.h"
 #include "report/ReportXml.h"
 #include "sim/FlightSimulator.h"
+#include "util/Angles.h"
+#include "util/UtcTime.h"
 
 #include <QtTest>
 
@@ -89,6 +91,28 @@ private slots:
         LOFT_COMPARE_ABS(r.number("dispersion/property[rail_azimuth]@value"), 5.0, 1e-12);
         QCOMPARE(r.texts.at("design@motor_ref"), std::string("AeroTech:K550W"));
         QCOMPARE(r.texts.at("design/components/component[0]@type"), std::string("rocket"));
+    }
+
+    // Issue 13: the report says which weather file, instant and site the flight flew.
+    void weatherFileTimeAndSiteRecorded()
+    {
+        Flown f = flyExample();
+        QVERIFY(!readReportXml(reportOf(f)).texts.count("conditions/weather_file@path"));
+        f.design.conditions.weatherFile = "weather/day.nc";
+        f.design.conditions.launchTime_s = parseUtcTime("2020-02-22T13:00:00Z", "t");
+        f.design.conditions.launchWindowStart_s = parseUtcTime("2020-02-22T10:00:00Z", "t");
+        f.design.conditions.launchWindowEnd_s = parseUtcTime("2020-02-22T16:00:00Z", "t");
+        f.design.conditions.props.set(LaunchConditions::Latitude, degToRad(47.213476));
+        f.design.conditions.props.set(LaunchConditions::Longitude, degToRad(9.003336));
+        f.design.conditions.props.set(LaunchConditions::SiteElevation, 407.0);
+        const ReportReadBack r = readReportXml(reportOf(f));
+        QCOMPARE(r.texts.at("conditions/weather_file@path"), std::string("weather/day.nc"));
+        QCOMPARE(r.texts.at("conditions/launch_time@utc"), std::string("2020-02-22T13:00:00Z"));
+        QCOMPARE(r.texts.at("conditions/launch_time_window@start_utc"), std::string("2020-02-22T10:00:00Z"));
+        QCOMPARE(r.texts.at("conditions/launch_time_window@end_utc"), std::string("2020-02-22T16:00:00Z"));
+        LOFT_COMPARE_ABS(r.number("conditions/property[latitude]@value"), 47.213476, 1e-9);
+        LOFT_COMPARE_ABS(r.number("conditions/property[longitude]@value"), 9.003336, 1e-9);
+        LOFT_COMPARE_ABS(r.number("conditions/property[site_elevation]@value"), 407.0, 1e-12);
     }
 
     void dispersedValuesListedWithSigma()

@@ -1,0 +1,92 @@
+#include "files/DesignPaths.h"
+
+#include "motor/ResolveMotor.h"
+#include "util/RelativePath.h"
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace loft {
+
+namespace {
+
+// The folder of a design file, absolute and normal (a bare file name: the current folder).
+fs::path anchorFolder(const std::string& designPath)
+{
+    return fs::absolute(fs::path(designPath).parent_path()).lexically_normal();
+}
+
+class Rebase {
+public:
+    Rebase(const std::string& from, const std::string& to)
+        : from_(from), fromDir_(anchorFolder(from)), toDir_(anchorFolder(to))
+    {
+    }
+    bool moves() const { return fromDir_ != toDir_; }
+
+    void path(std::string& p) const
+    {
+        if (p.empty() || fs::path(p).is_absolute())
+            return;
+        const fs::path target = (fromDir_ / p).lexically_normal();
+        const fs::path rel = target.lexically_relative(toDir_);
+        p = rel.empty() ? target.string() : rel.generic_string();
+    }
+
+    void motor(std::string& ref, MotorSettings& s) const
+    {
+        if (const auto named = motorFileOf(ref, from_)) {
+            std::string file = named->file;
+            path(file);
+            ref = named->designation.empty() ? file : file + "#" + named->designation;
+        }
+        path(s.propellantMassCurve);
+    }
+
+    void conditions(LaunchConditions& c) const
+    {
+        path(c.atmosphereTable);
+        path(c.weatherFile);
+    }
+
+    void options(SimulationOptions& o) const
+    {
+        path(o.dragTablePowerOff);
+        path(o.dragTablePowerOn);
+    }
+
+private:
+    std::string from_;
+    fs::path fromDir_, toDir_;
+};
+
+} // namespace
+
+void rebaseDesignPaths(Design& d, const std::string& newPath)
+{
+    if (d.sourcePath.empty()) {
+        d.sourcePath = newPath;
+        return;
+    }
+    const Rebase r(d.sourcePath, newPath);
+    if (!r.moves()) {
+        d.sourcePath = newPath;
+        return;
+    }
+    r.motor(d.motorRef, d.motorSettings);
+    r.conditions(d.conditions);
+    r.options(d.options);
+    if (d.rocket)
+        for (const auto& child : d.rocket->children())
+            if (auto* st = dynamic_cast<Stage*>(child.get()))
+                r.motor(st->motorRef, st->motorSettings);
+    for (SimulationCase& c : d.simulations) {
+        r.motor(c.motorRef, c.motorSettings);
+        r.conditions(c.conditions);
+        r.options(c.options);
+    }
+    d.sourcePath = newPath;
+}
+
+} // namespace loft
