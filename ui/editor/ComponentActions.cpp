@@ -12,6 +12,7 @@
 
 #include <QMenu>
 #include <QToolBar>
+#include <QToolButton>
 
 namespace loft::ui {
 
@@ -333,17 +334,47 @@ void ComponentActions::populateEditMenu(QMenu* menu) const
     menu->addAction(moveDown_);
 }
 
+void ComponentActions::addParallelButton(QToolBar* bar) const
+{
+    QAction* pods = addAction(T::PodSet);
+    QAction* boosters = addAction(T::BoosterSet);
+    auto* button = new QToolButton(bar);
+    button->setObjectName("addParallel");
+    button->setIcon(componentIcon(T::PodSet));
+    button->setText(tr("Parallel"));
+    button->setToolTip(tr("Add a pod set or a booster set"));
+    button->setPopupMode(QToolButton::InstantPopup);
+    button->setToolButtonStyle(bar->toolButtonStyle());
+    button->setIconSize(bar->iconSize());
+    connect(bar, &QToolBar::toolButtonStyleChanged, button, &QToolButton::setToolButtonStyle);
+    connect(bar, &QToolBar::iconSizeChanged, button, &QToolButton::setIconSize);
+    auto* menu = new QMenu(button);
+    menu->addAction(pods);
+    menu->addAction(boosters);
+    button->setMenu(menu);
+    auto follow = [button, pods, boosters] { button->setEnabled(pods->isEnabled() || boosters->isEnabled()); };
+    connect(pods, &QAction::changed, button, follow);
+    connect(boosters, &QAction::changed, button, follow);
+    follow();
+    bar->addWidget(button);
+}
+
 void ComponentActions::populateToolBar(QToolBar* bar) const
 {
     const auto& types = typesInOrder();
     for (size_t i = 0; i < types.size(); ++i) {
         const T t = types[i];
-        // In the menus only: the toolbar keeps the parts used in most designs, the stage and the
-        // pod set, and must fit a 1024-pixel window (test_window_editing).
+        // In the menus only: the toolbar keeps the parts used in most designs and the stage, and
+        // must fit a 1024-pixel window (test_window_editing). Pod and booster sets share one
+        // button whose menu offers both.
         if (t == T::Bulkhead || t == T::Streamer || t == T::BoosterSet)
             continue;
         if (t == T::TrapezoidalFinSet || t == T::InnerTube || t == T::Parachute || t == T::PodSet)
             bar->addSeparator();
+        if (t == T::PodSet) {
+            addParallelButton(bar);
+            continue;
+        }
         bar->addAction(add_[i]);
     }
 }

@@ -41,6 +41,9 @@ public:
     // Add submenu grouped as OpenRocket does (body, fins and outside, inside, recovery).
     void populateAddMenu(QMenu* menu) const;
     void populateEditMenu(QMenu* menu) const;  // delete, duplicate, move up/down
+    // The toolbar offers pod and booster sets behind one button, "Parallel" (object name
+    // "addParallel"), whose menu holds both add actions (the toolbar fits a 1024-pixel window);
+    // it is enabled while either is.
     void populateToolBar(QToolBar* bar) const;
 
     // Adds a new part of type `t` (what the add actions do); returns false if there is no place.
@@ -51,6 +54,7 @@ signals:
 
 private:
     void updateEnabled();
+    void addParallelButton(QToolBar* bar) const;
     void removeSelected();
     void duplicateSelected();
     void moveSelected(int delta);

@@ -1,8 +1,11 @@
 // Pod and booster sets in the editor: "Add pod set" / "Add booster set" place a set with one
 // instance's nose cone and tube on the selected tube; the live analysis sees every instance
 // (normal force of the pods' noses, Barrowman 2 A_pod/A_ref each, techdoc eq. 3.19); an edit of
-// the instance count is one undo step, and undo takes everything back.
+// the instance count is one undo step, and undo takes everything back. The window's toolbar
+// offers both set types behind its "Parallel" button (issue 11 section 3: from the toolbar too).
 #include "DesignDocument.h"
+#include "MainWindow.h"
+#include "editor/DesignEditorPage.h"
 #include "UiTestSupport.h"
 #include "commands/SetPropertyCommand.h"
 #include "editor/ComponentActions.h"
@@ -10,6 +13,9 @@
 #include "editor/RocketProfileView.h"
 #include "model/PodSet.h"
 
+#include <QMenu>
+#include <QToolBar>
+#include <QToolButton>
 #include <QtTest>
 #include <cmath>
 
@@ -66,6 +72,40 @@ private slots:
         QCOMPARE(tube->childCount(), size_t(0));
         QCOMPARE(uitest::designText(doc.design()), before);
         QVERIFY(std::abs(live.current().stability.cnAlpha - cnBefore) < 1e-12);
+    }
+
+    void theToolbarAddsPodAndBoosterSets()
+    {
+        MainWindow w;
+        w.document()->resetDesign(uitest::finlessRocket(), QString());
+        auto* bar = w.findChild<QToolBar*>("components");
+        QVERIFY(bar);
+        auto* button = bar->findChild<QToolButton*>("addParallel");
+        QVERIFY(button);
+        QVERIFY(button->menu());
+        ComponentActions* actions = w.editorPage()->actions();
+        QAction* pods = actions->addAction(ComponentType::PodSet);
+        QAction* boosters = actions->addAction(ComponentType::BoosterSet);
+        QCOMPARE(button->menu()->actions(), (QList<QAction*>{pods, boosters}));
+
+        const Component* tube = w.document()->rocket().child(0)->child(1);
+        QCOMPARE(tube->type(), ComponentType::BodyTube);
+        w.editorPage()->select(pathOf(*tube));
+        QVERIFY(button->isEnabled());
+        button->menu()->actions().at(1)->trigger();
+        QCOMPARE(tube->childCount(), size_t(1));
+        QCOMPARE(tube->child(0)->type(), ComponentType::BoosterSet);
+        w.editorPage()->select(pathOf(*tube));
+        button->menu()->actions().at(0)->trigger();
+        QCOMPARE(tube->childCount(), size_t(2));
+        QCOMPARE(tube->child(1)->type(), ComponentType::PodSet);
+
+        // Where neither set can go (the rocket of an empty design holds an empty stage with no
+        // tube), the button is disabled with its actions.
+        w.document()->resetDesign(Design(), QString());
+        w.editorPage()->select({});
+        QVERIFY(!pods->isEnabled() && !boosters->isEnabled());
+        QVERIFY(!button->isEnabled());
     }
 };
 
