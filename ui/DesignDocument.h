@@ -106,6 +106,8 @@ public:
     // The launch instant in UTC (unix seconds; NaN: none), which picks the weather file's profile.
     double launchTime() const;
     void setLaunchTime(double unixTime_s);
+    // The Monte Carlo launch window (LaunchConditions::launchWindowStart_s/End_s; both NaN: none).
+    void setLaunchWindow(double start_s, double end_s);
 
     // Groups several mutations into one changed() signal (a move is a take and an insert).
     class ChangeBatch {

@@ -2,6 +2,7 @@
 
 #include "charts/ChartAxes.h"
 #include "commands/SetLaunchTimeCommand.h"
+#include "commands/SetLaunchWindowCommand.h"
 #include "util/Angles.h"
 #include "util/UtcTime.h"
 #include "weather/WeatherSeries.h"
@@ -9,6 +10,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -29,11 +31,29 @@ constexpr double kChartTop_m = 12000;
 WeatherProfileView::WeatherProfileView(DesignDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc)
 {
     auto* form = new QFormLayout;
+    form_ = form;
     form->setContentsMargins(0, 0, 0, 0);
     time_ = new QLineEdit(this);
     time_->setPlaceholderText(QStringLiteral("2023-10-13T12:00:00Z"));
     time_->setToolTip(tr("Launch time in UTC (ISO 8601); picks the weather file's profile"));
     form->addRow(tr("Launch time (UTC)"), time_);
+    windowRow_ = new QWidget(this);
+    auto* windowLayout = new QHBoxLayout(windowRow_);
+    windowLayout->setContentsMargins(0, 0, 0, 0);
+    windowStart_ = new QLineEdit(windowRow_);
+    windowStart_->setObjectName(QStringLiteral("launch_window_start"));
+    windowStart_->setPlaceholderText(QStringLiteral("2023-10-13T10:00:00Z"));
+    windowEnd_ = new QLineEdit(windowRow_);
+    windowEnd_->setObjectName(QStringLiteral("launch_window_end"));
+    windowEnd_->setPlaceholderText(QStringLiteral("2023-10-13T16:00:00Z"));
+    const QString windowTip = tr("Monte Carlo draws each run's launch instant uniformly between these two "
+                                 "UTC instants and flies that instant's weather; leave both empty for none");
+    windowStart_->setToolTip(windowTip);
+    windowEnd_->setToolTip(windowTip);
+    windowLayout->addWidget(windowStart_, 1);
+    windowLayout->addWidget(new QLabel(tr("to"), windowRow_));
+    windowLayout->addWidget(windowEnd_, 1);
+    form->addRow(tr("Monte Carlo launch window (UTC)"), windowRow_);
     warning_ = new QLabel(this);
     warning_->setObjectName(QStringLiteral("weather_warning"));
     warning_->setWordWrap(true);
@@ -50,6 +70,8 @@ WeatherProfileView::WeatherProfileView(DesignDocument* doc, QWidget* parent) : Q
     l->addWidget(warning_);
     l->addWidget(view_, 1);
     connect(time_, &QLineEdit::editingFinished, this, &WeatherProfileView::pushTime);
+    connect(windowStart_, &QLineEdit::editingFinished, this, &WeatherProfileView::pushWindow);
+    connect(windowEnd_, &QLineEdit::editingFinished, this, &WeatherProfileView::pushWindow);
     connect(doc_, &DesignDocument::changed, this, &WeatherProfileView::refresh);
     refresh();
 }
@@ -80,17 +102,69 @@ void WeatherProfileView::pushTime()
     doc_->undoStack()->push(new SetLaunchTimeCommand(doc_, t));
 }
 
+bool WeatherProfileView::windowShown() const
+{
+    return form_->isRowVisible(windowRow_);
+}
+
+void WeatherProfileView::pushWindow()
+{
+    double ends[2] = {NAN, NAN};
+    QLineEdit* edits[2] = {windowStart_, windowEnd_};
+    for (int i = 0; i < 2; ++i) {
+        const QString text = edits[i]->text().trimmed();
+        if (text.isEmpty())
+            continue;
+        try {
+            ends[i] = parseUtcTime(text.toStdString(), i == 0 ? "launch window start" : "launch window end");
+        } catch (const InputError& e) {
+            warning_->setText(QString::fromStdString(e.what()));
+            warning_->show();
+            return;
+        }
+    }
+    const double start = ends[0], end = ends[1];
+    if (std::isnan(start) != std::isnan(end)) {
+        // The other end may be typed next: say what is missing, change nothing yet.
+        warning_->setText(tr("The Monte Carlo launch window needs both its start and its end "
+                             "(ISO 8601 UTC, e.g. 2023-10-13T12:00:00Z)"));
+        warning_->show();
+        return;
+    }
+    if (end < start) {
+        warning_->setText(tr("The Monte Carlo launch window's end %1 is before its start %2")
+                              .arg(QString::fromStdString(formatUtcTime(end)), QString::fromStdString(formatUtcTime(start))));
+        warning_->show();
+        return;
+    }
+    const LaunchConditions& c = doc_->design().conditions;
+    const auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; };
+    if (same(start, c.launchWindowStart_s) && same(end, c.launchWindowEnd_s)) {
+        shownKey_.clear();  // take back a message about a half-typed window
+        refresh();
+        return;
+    }
+    doc_->undoStack()->push(new SetLaunchWindowCommand(doc_, start, end));
+}
+
 void WeatherProfileView::refresh()
 {
     const Design& d = doc_->design();
     const LaunchConditions& c = d.conditions;
     if (!time_->hasFocus())
         time_->setText(std::isnan(c.launchTime_s) ? QString() : QString::fromStdString(formatUtcTime(c.launchTime_s)));
+    const auto utc = [](double t) { return std::isnan(t) ? QString() : QString::fromStdString(formatUtcTime(t)); };
+    if (!windowStart_->hasFocus())
+        windowStart_->setText(utc(c.launchWindowStart_s));
+    if (!windowEnd_->hasFocus())
+        windowEnd_->setText(utc(c.launchWindowEnd_s));
+    form_->setRowVisible(windowRow_, !c.weatherFile.empty());
     const double lat = radToDeg(c.get(LaunchConditions::Latitude)), lon = radToDeg(c.get(LaunchConditions::Longitude));
     const double elevation = c.get(LaunchConditions::SiteElevation);
     const std::string path = c.weatherFile.empty() ? std::string() : d.resolvePath(c.weatherFile);
     const std::string key = path + "|" + std::to_string(lat) + "|" + std::to_string(lon) + "|" +
-                            std::to_string(elevation) + "|" + std::to_string(c.launchTime_s);
+                            std::to_string(elevation) + "|" + std::to_string(c.launchTime_s) + "|" +
+                            std::to_string(c.launchWindowStart_s) + "|" + std::to_string(c.launchWindowEnd_s);
     if (key == shownKey_)
         return;
     shownKey_ = key;
@@ -102,7 +176,9 @@ void WeatherProfileView::refresh()
     // The profile the flight flies (the same reader and rules as resolveDesign).
     SoundingData levels;
     try {
-        levels = WeatherSeries::read(path, lat, lon, c.launchTime_s).at(c.launchTime_s);
+        levels = WeatherSeries::read(path, lat, lon, c.launchTime_s, c.hasLaunchWindow() ? c.launchWindowStart_s : NAN,
+                                     c.hasLaunchWindow() ? c.launchWindowEnd_s : NAN)
+                     .at(c.launchTime_s);
     } catch (const std::exception& e) {
         warning_->setText(QString::fromStdString(e.what()));
         warning_->show();

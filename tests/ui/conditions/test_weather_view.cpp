@@ -3,7 +3,10 @@
 // undo step, written to the .loft text), the chart shows temperature and wind speed against
 // altitude, and a warning names the problem when the site is outside the file's grid or the time
 // outside its times. Reference for the chart's points: the weather file's own profile
-// (WeatherFile::profileAt, tested against ncdump in tests/core/weather).
+// (WeatherFile::profileAt, tested against ncdump in tests/core/weather). The Monte Carlo launch
+// window (issue 13 section 1) is typed below the time: one undo step, written to the .loft text,
+// refused with a message when one end is missing or the end is before the start, and a window
+// outside the file's times is the reader's warning.
 #include "DesignDocument.h"
 #include "UiTestSupport.h"
 #include "commands/SetPropertyCommand.h"
@@ -30,9 +33,10 @@ namespace {
 
 const QString kBella = QString(LOFT_SHARED_DIR) + "/validation-inputs/weather/bella_lui_weather_data_ERA5.nc";
 
-// Bella Lui's site (bella_lui.loft: 47.213476 N, 9.003336 E, 407 m).
-void atBellaLui(DesignDocument& doc)
+// The example rocket at Bella Lui's site (bella_lui.loft: 47.213476 N, 9.003336 E, 407 m).
+void openAtBellaLui(DesignDocument& doc)
 {
+    doc.open(uitest::examplePath("estes-alpha-c6.loft"));
     const auto set = [&](int index, double v) {
         doc.undoStack()->push(new SetPropertyCommand(&doc, PropertyTarget::conditions(), index, false, v));
     };
@@ -41,12 +45,18 @@ void atBellaLui(DesignDocument& doc)
     set(LaunchConditions::SiteElevation, 407);
 }
 
+// Types `text` into a field and leaves it, as a user does.
+void typeInto(QLineEdit* e, const QString& text)
+{
+    e->setFocus();
+    e->setText(text);
+    emit e->editingFinished();
+    e->clearFocus();
+}
+
 void typeTime(WeatherProfileView* v, const QString& text)
 {
-    v->timeEdit()->setFocus();
-    v->timeEdit()->setText(text);
-    emit v->timeEdit()->editingFinished();
-    v->timeEdit()->clearFocus();
+    typeInto(v->timeEdit(), text);
 }
 
 } // namespace
@@ -59,8 +69,7 @@ private slots:
     void pickFileAndTimeShowsTheProfile()
     {
         DesignDocument doc;
-        doc.open(uitest::examplePath("estes-alpha-c6.loft"));
-        atBellaLui(doc);
+        openAtBellaLui(doc);
         ConditionsPanel page(&doc);
         WeatherProfileView* v = page.weather();
         QVERIFY(v->chartView()->isHidden());
@@ -113,8 +122,7 @@ private slots:
         QFETCH(QString, time);
         QFETCH(QString, expect);
         DesignDocument doc;
-        doc.open(uitest::examplePath("estes-alpha-c6.loft"));
-        atBellaLui(doc);
+        openAtBellaLui(doc);
         doc.undoStack()->push(new SetPropertyCommand(&doc, PropertyTarget::conditions(), LaunchConditions::Latitude,
                                                      false, degToRad(latitude)));
         ConditionsPanel page(&doc);
@@ -122,6 +130,52 @@ private slots:
         typeTime(page.weather(), time);
         QVERIFY2(page.weather()->warningText().contains(expect), qPrintable(page.weather()->warningText()));
         QVERIFY(page.weather()->chartView()->isHidden());
+    }
+
+    void launchWindowIsEdited()
+    {
+        DesignDocument doc;
+        openAtBellaLui(doc);
+        ConditionsPanel page(&doc);
+        WeatherProfileView* v = page.weather();
+        QVERIFY(!v->windowShown());  // without a weather file Monte Carlo has no window to draw from
+        doc.undoStack()->push(new SetTablePathCommand(&doc, DesignDocument::WeatherFile, kBella));
+        typeTime(v, "2020-02-22T13:00:00Z");
+        QVERIFY(v->windowShown());
+        const int before = doc.undoStack()->count();
+
+        // One end only: a message, nothing changes yet.
+        typeInto(v->windowStartEdit(), "2020-02-22T10:00:00Z");
+        QCOMPARE(doc.undoStack()->count(), before);
+        QVERIFY2(v->warningText().contains("needs both"), qPrintable(v->warningText()));
+        typeInto(v->windowEndEdit(), "2020-02-22T16:00:00Z");
+        QCOMPARE(doc.undoStack()->count(), before + 1);
+        QVERIFY2(v->warningText().isEmpty(), qPrintable(v->warningText()));
+        const LaunchConditions& c = doc.design().conditions;
+        QCOMPARE(c.launchWindowStart_s, parseUtcTime("2020-02-22T10:00:00Z"));
+        QCOMPARE(c.launchWindowEnd_s, parseUtcTime("2020-02-22T16:00:00Z"));
+        QVERIFY(uitest::designText(doc.design())
+                    .contains(R"(<launch_time_window start="2020-02-22T10:00:00Z" end="2020-02-22T16:00:00Z")"));
+
+        // An end before the start is refused where it is typed.
+        typeInto(v->windowEndEdit(), "2020-02-22T09:00:00Z");
+        QCOMPARE(doc.undoStack()->count(), before + 1);
+        QVERIFY2(v->warningText().contains("before its start"), qPrintable(v->warningText()));
+        QCOMPARE(c.launchWindowEnd_s, parseUtcTime("2020-02-22T16:00:00Z"));
+
+        // A window beyond the file's times: the reader's message (Monte Carlo would refuse it).
+        typeInto(v->windowEndEdit(), "2020-02-24T16:00:00Z");
+        QCOMPARE(doc.undoStack()->count(), before + 2);
+        QVERIFY2(v->warningText().contains("launch window"), qPrintable(v->warningText()));
+
+        // Undo takes the window back; both fields emptied clears it.
+        doc.undoStack()->undo();
+        QCOMPARE(v->windowEndEdit()->text(), QString("2020-02-22T16:00:00Z"));
+        typeInto(v->windowStartEdit(), "");
+        typeInto(v->windowEndEdit(), "");
+        QVERIFY(!c.hasLaunchWindow());
+        QVERIFY(std::isnan(c.launchWindowStart_s) && std::isnan(c.launchWindowEnd_s));
+        QVERIFY(!uitest::designText(doc.design()).contains("launch_time_window"));
     }
 
     // A time that is not ISO 8601 UTC is refused where it is typed: no undo step, a message.
