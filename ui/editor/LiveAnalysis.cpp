@@ -4,7 +4,9 @@
 #include "model/MassComponent.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
+#include "model/Simulations.h"
 #include "sim/MotorSetup.h"
+#include "sim/ResolvedDesign.h"
 #include "util/InputError.h"
 
 #include <QElapsedTimer>
@@ -16,7 +18,7 @@ namespace loft::ui {
 namespace {
 // Flags after which the numbers shown can differ (names and sigmas change nothing here).
 constexpr unsigned kRelevant = ChangeGeometry | ChangeMass | ChangeAero | ChangeTree | ChangeMotor
-                               | ChangeDocument;
+                               | ChangeDocument | ChangeSimulations;
 } // namespace
 
 std::vector<InternalPart> collectInternalParts(const Rocket& rocket)
@@ -60,6 +62,8 @@ std::vector<InternalPart> collectInternalParts(const Rocket& rocket)
 LiveAnalysis::LiveAnalysis(DesignDocument* doc, QObject* parent) : QObject(parent), doc_(doc)
 {
     connect(doc, &DesignDocument::changed, this, [this](unsigned flags) {
+        if (flags & (ChangeMotor | ChangeSimulations | ChangeDocument | ChangeTree))
+            configMotorRead_ = false;  // a motor, a mount or the list changed: read it again
         if (flags & kRelevant)
             recompute();
     });
@@ -74,6 +78,36 @@ void LiveAnalysis::setMach(double mach)
     recompute();
 }
 
+void LiveAnalysis::setConfiguration(int simulation)
+{
+    if (simulation == configuration_)
+        return;
+    configuration_ = simulation;
+    configMotorRead_ = false;
+    recompute();
+}
+
+const Motor* LiveAnalysis::configurationMotor(QString* error)
+{
+    const Design& d = doc_->design();
+    if (configuration_ < 0 || configuration_ == d.activeSimulation
+        || configuration_ >= static_cast<int>(d.simulations.size()))
+        return doc_->motor();
+    if (!configMotorRead_) {
+        configMotorRead_ = true;
+        configMotor_.reset();
+        configMotorError_.clear();
+        try {
+            // The same reading rules as the flight (sim/ResolvedDesign.h).
+            configMotor_ = resolveDesignMotor(simulationDesign(d, configuration_));
+        } catch (const InputError& e) {
+            configMotorError_ = QString::fromStdString(e.what());
+        }
+    }
+    *error = configMotorError_;
+    return configMotor_ ? &*configMotor_ : nullptr;
+}
+
 void LiveAnalysis::recompute()
 {
     QElapsedTimer timer;
@@ -86,7 +120,11 @@ void LiveAnalysis::recompute()
         a.hasGeometry = true;
         a.internals = collectInternalParts(rocket);
         const MassProperties* motorPtr = nullptr;
-        if (const Motor* m = doc_->motor()) {
+        QString motorError;
+        const Motor* aftMotor = configurationMotor(&motorError);
+        if (!motorError.isEmpty())
+            throw InputError({"", 0, "motor"}, motorError.toStdString());
+        if (const Motor* m = aftMotor) {
             const MotorMountInfo mount = findDesignMotorMount(rocket);
             if (mount.found) {
                 a.hasMotor = true;
@@ -103,7 +141,7 @@ void LiveAnalysis::recompute()
         std::vector<const Motor*> upper;
         for (size_t i = 0; i + 1 < rocket.childCount(); ++i)
             upper.push_back(doc_->stageMotor(i));
-        a.stacks = stackStability(rocket, motorPtr ? doc_->motor() : nullptr, upper, a.mach, 0.0);
+        a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0);
         if (!a.stacks.empty() && a.stacks.front().error.empty())
             a.stability = a.stacks.front().report;
         else

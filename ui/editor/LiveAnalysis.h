@@ -8,6 +8,12 @@
 // does: each motor's mass at t = 0 placed with its aft end at its mount's aft end + overhang; a
 // staged rocket's upper stages carry their own motors, and each stack above a separation is
 // computed too (stacks).
+//
+// The motor configuration (setConfiguration): the numbers are those of one simulation of the
+// design's list with its own motor in the aft-most stage's mount (Loft's counterpart of
+// OpenRocket's flight configurations: the list holds each configuration's motor; the upper
+// stages' motors are the rocket's, shared by every simulation). Choosing one changes nothing in
+// the design; -1 (the default) follows the active simulation.
 #include "DesignDocument.h"
 #include "aero/Stability.h"
 #include "model/Assembly.h"
@@ -16,6 +22,7 @@
 #include <QObject>
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 namespace loft::ui {
@@ -56,14 +63,27 @@ public:
     void setMach(double mach);
     double lastComputeMs() const { return lastMs_; }
     void recompute();
+    // The simulation whose motor configuration is shown (-1: the active one). An index beyond
+    // the list (after a simulation is deleted) falls back to the active one.
+    void setConfiguration(int simulation);
+    int configuration() const { return configuration_; }
 
 signals:
     void updated();
 
 private:
     DesignDocument* doc_;
+    // The aft-most mount's motor of the shown configuration (nullptr: none); `error` says why a
+    // named motor could not be read.
+    const Motor* configurationMotor(QString* error);
+
     DesignAnalysis analysis_;
     double lastMs_ = 0;
+    int configuration_ = -1;
+    // The chosen configuration's motor, read once (cleared by every motor or list edit).
+    bool configMotorRead_ = false;
+    std::optional<Motor> configMotor_;
+    QString configMotorError_;
 };
 
 // The drawable inner parts of a rocket (absolute positions).

@@ -6,6 +6,7 @@
 
 #include <QBrush>
 #include <QColor>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHeaderView>
@@ -66,6 +67,14 @@ StabilityPanel::StabilityPanel(LiveAnalysis* analysis, QWidget* parent)
     upper_->setSuffix(tr(" cal"));
     upper_->setValue(QSettings().value("stability/upperWarning", 3.0).toDouble());
 
+    configuration_ = new QComboBox(this);
+    configuration_->setObjectName(QStringLiteral("configuration"));
+    configuration_->setToolTip(tr("The simulation whose motor configuration the numbers are for (its motor in "
+                                  "the aft-most mount); the design and its active simulation do not change"));
+    configuration_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    configuration_->setMinimumContentsLength(12);
+    configurationLabel_ = new QLabel(tr("Configuration"), this);
+    form->addRow(configurationLabel_, configuration_);
     form->addRow(tr("Motor"), motor_);
     form->addRow(tr("Mass"), mass_);
     form->addRow(tr("CG"), cg_);
@@ -122,6 +131,14 @@ StabilityPanel::StabilityPanel(LiveAnalysis* analysis, QWidget* parent)
         QSettings().setValue("stability/upperWarning", v);
         refresh();
     });
+    connect(configuration_, QOverload<int>::of(&QComboBox::activated), this, [this](int item) {
+        analysis_->setConfiguration(configuration_->itemData(item).toInt());
+    });
+    connect(analysis->document(), &DesignDocument::changed, this, [this](unsigned flags) {
+        if (flags & (ChangeSimulations | ChangeMotor | ChangeDocument))
+            refreshConfigurations();
+    });
+    refreshConfigurations();
     connect(analysis, &LiveAnalysis::updated, this, &StabilityPanel::refresh);
     connect(&UnitSystem::instance(), &UnitSystem::changed, this, &StabilityPanel::refresh);
     refresh();
@@ -169,6 +186,34 @@ void StabilityPanel::refreshFlight()
         // The optimum delay is a time: formatted as the summary's times.
         f.second->setText(FlightSummaryView::formatValue(f.first == "optimum_delay" ? "time_to_apogee" : f.first, v));
     }
+}
+
+void StabilityPanel::refreshConfigurations()
+{
+    const Design& d = analysis_->document()->design();
+    const int n = static_cast<int>(d.simulations.size());
+    int shown = analysis_->configuration();
+    if (shown >= n)
+        shown = -1;  // its simulation was deleted: follow the active one
+    if (shown != analysis_->configuration())
+        analysis_->setConfiguration(shown);
+    const int current = shown < 0 ? d.activeSimulation : shown;
+    configuration_->clear();
+    for (int i = 0; i < n; ++i) {
+        const SimulationCase& c = d.simulations[static_cast<size_t>(i)];
+        // The active entry's motor is the design's own (the list entry may lag behind it).
+        const std::string& ref = i == d.activeSimulation ? d.motorRef : c.motorRef;
+        QString text = QString::fromStdString(c.name);
+        if (!ref.empty())
+            text += QStringLiteral(" — ") + QString::fromStdString(ref);
+        if (i == d.activeSimulation)
+            text += tr(" (active)");
+        configuration_->addItem(text, i == d.activeSimulation ? -1 : i);
+    }
+    configuration_->setCurrentIndex(current);
+    const bool several = n > 1;
+    configuration_->setVisible(several);
+    configurationLabel_->setVisible(several);
 }
 
 QString StabilityPanel::stackText(int row, int column) const

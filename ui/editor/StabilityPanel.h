@@ -6,11 +6,15 @@
 // under-stable rockets are dangerous, over-stable ones weathercock into the wind.
 // With a LiveFlight attached, the predicted apogee, maximum velocity, rail-exit velocity and
 // optimum ejection delay of the edited design follow every edit below the margin ("—" while the
-// design cannot fly, e.g. without a motor).
+// design cannot fly, e.g. without a motor). With several simulations in the design's list, a
+// "Configuration" choice above the numbers shows them for one simulation's motor configuration
+// (LiveAnalysis::setConfiguration: its motor in the aft-most mount), without changing the design
+// or the active simulation; it starts at, and is marked, the active one.
 #include "editor/LiveAnalysis.h"
 
 #include <QWidget>
 
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QSlider;
@@ -37,6 +41,9 @@ public:
     // A staged rocket's stacks (LiveAnalysis stacks: the full stack, then each upper stack after
     // each separation): stack, mass, CG, CP, margin; hidden for one stage.
     QTableWidget* stackTable() const { return stacks_; }
+    // The motor configuration choice: one item per simulation of the design's list (item data:
+    // its index); hidden for a design of one simulation.
+    QComboBox* configurationBox() const { return configuration_; }
     QString stackText(int row, int column) const;
     void setLiveFlight(LiveFlight* live);
     // The live prediction's shown text: "apogee", "max_velocity", "rail_exit_velocity",
@@ -47,6 +54,7 @@ private:
     void refresh();
     void refreshFlight();
     void refreshStacks();
+    void refreshConfigurations();
 
     LiveAnalysis* analysis_;
     QLabel* mass_;
@@ -56,6 +64,8 @@ private:
     QLabel* margin_;
     QLabel* marginPercent_;
     QLabel* motor_;
+    QComboBox* configuration_;
+    QLabel* configurationLabel_;
     QLabel* machLabel_;
     QSlider* machSlider_;
     QDoubleSpinBox* upper_;
