@@ -12,6 +12,7 @@
 #include "RecentFiles.h"
 #include "Screenshot.h"
 #include "UiTestSupport.h"
+#include "files/DesignFiles.h"
 #include "model/BodyTube.h"
 
 #include <QLineEdit>
@@ -22,6 +23,9 @@
 #include <QtTest>
 
 #include <cmath>
+#include <filesystem>
+
+namespace fs = std::filesystem;
 
 using namespace loft;
 using namespace loft::ui;
@@ -166,6 +170,27 @@ private slots:
         QVERIFY(w.saveAs(dir.filePath("mine.loft")));
         QVERIFY(w.windowTitle().startsWith("mine.loft[*]"));
         QVERIFY(!w.windowTitle().contains("imported"));
+    }
+
+    // Save As into another folder: the document names its motor file, drag tables and weather
+    // file from there (files/DesignPaths.h), so both it and the saved file read the same files.
+    void saveAsElsewhereKeepsTheDesignsFiles()
+    {
+        MainWindow w;
+        w.setRecordsRecentFiles(false);
+        const QString bella = QString(LOFT_SOURCE_DIR) + "/tests/validation/flights/bella_lui.loft";
+        QVERIFY(w.openFile(bella));
+        const Design& d = w.document()->design();
+        const std::string weather = fs::weakly_canonical(d.resolvePath(d.conditions.weatherFile)).string();
+        const std::string drag = fs::weakly_canonical(d.resolvePath(d.options.dragTablePowerOff)).string();
+        QTemporaryDir dir;
+        QVERIFY(w.saveAs(dir.filePath("moved.loft")));
+        QCOMPARE(fs::weakly_canonical(d.resolvePath(d.conditions.weatherFile)).string(), weather);
+        QCOMPARE(fs::weakly_canonical(d.resolvePath(d.options.dragTablePowerOff)).string(), drag);
+        QVERIFY(!w.document()->isModified());
+        const Design saved = openDesign(dir.filePath("moved.loft").toStdString());
+        QCOMPARE(fs::weakly_canonical(saved.resolvePath(saved.conditions.weatherFile)).string(), weather);
+        QCOMPARE(saved.motorRef, d.motorRef);
     }
 
     void screenshotsLeaveRecentFilesAlone()
