@@ -53,7 +53,9 @@ public:
     void resetDesign(Design d, const QString& filePath);
     // Opens a .loft/.ork via core (throws loft::InputError); warnings go to `warnings`.
     void open(const QString& path, QStringList* warnings = nullptr);
-    // Saves as .loft (throws loft::InputError) and marks the stack clean.
+    // Saves as .loft (throws loft::InputError) and marks the stack clean. In another folder, the
+    // relative paths of the files the design names are rebased, in the file and in the document
+    // (files/DesignPaths.h); undo steps keep the path texts they were made with.
     void save(const QString& path);
 
     Component* component(const ComponentPath& path) const { return componentAt(*design_->rocket, path); }

@@ -128,7 +128,7 @@ private slots:
         saveDesign(d, path, &w);
         bool said = false;
         for (const Warning& x : w)
-            said = said || (x.where().field == "weather_file" && x.text().find("wind levels") != std::string::npos);
+            said = said || (x.where.field == "weather_file" && x.message.find("wind levels") != std::string::npos);
         QVERIFY(said);
 
         const Design back = openDesign(path);
