@@ -53,7 +53,9 @@ public:
     void resetDesign(Design d, const QString& filePath);
     // Opens a .loft/.ork via core (throws loft::InputError); warnings go to `warnings`.
     void open(const QString& path, QStringList* warnings = nullptr);
-    // Saves as .loft (throws loft::InputError) and marks the stack clean.
+    // Saves as .loft (throws loft::InputError) and marks the stack clean. In another folder, the
+    // relative paths of the files the design names are rebased, in the file and in the document
+    // (files/DesignPaths.h); undo steps keep the path texts they were made with.
     void save(const QString& path);
 
     Component* component(const ComponentPath& path) const { return componentAt(*design_->rocket, path); }
@@ -106,6 +108,8 @@ public:
     // The launch instant in UTC (unix seconds; NaN: none), which picks the weather file's profile.
     double launchTime() const;
     void setLaunchTime(double unixTime_s);
+    // The Monte Carlo launch window (LaunchConditions::launchWindowStart_s/End_s; both NaN: none).
+    void setLaunchWindow(double start_s, double end_s);
 
     // Groups several mutations into one changed() signal (a move is a take and an insert).
     class ChangeBatch {
