@@ -7,6 +7,7 @@
 #include "model/FinSet.h"
 #include "model/InnerParts.h"
 #include "model/Materials.h"
+#include "model/PodSet.h"
 #include "model/Protuberances.h"
 #include "model/Rocket.h"
 #include "model/TubeFinSet.h"
@@ -155,6 +156,11 @@ void writeLoftComponent(pugi::xml_node parent, const Component& c)
         if (!st.motorRef.empty() || !st.motorSettings.empty())
             writeLoftMotor(e, st.motorRef, st.motorSettings);
     }
+    if (isInstanceSet(c.type())) {
+        const auto& set = static_cast<const PodSet&>(c);
+        if (!set.motorRef.empty() || !set.motorSettings.empty())
+            writeLoftMotor(e, set.motorRef, set.motorSettings);
+    }
     if (c.type() == ComponentType::FreeformFinSet)
         writePointList(e, kFinPoints, static_cast<const FreeformFinSet&>(c).planformPoints());
     if (const auto* f = dynamic_cast<const FinSet*>(&c); f && !f->liftSlopeTable().empty())
@@ -221,6 +227,14 @@ std::unique_ptr<Component> readLoftComponent(const LoftXmlContext& ctx, const pu
                 ctx.warn(ch, owner + "/motor", "given twice; the last value is used");
             st.motorSettings = MotorSettings();
             readLoftMotor(ctx, ch, st.motorRef, st.motorSettings);
+            continue;
+        }
+        if (isInstanceSet(type) && name == "motor") {
+            auto& set = static_cast<PodSet&>(*c);
+            if (!set.motorRef.empty() || !set.motorSettings.empty())
+                ctx.warn(ch, owner + "/motor", "given twice; the last value is used");
+            set.motorSettings = MotorSettings();
+            readLoftMotor(ctx, ch, set.motorRef, set.motorSettings);
             continue;
         }
         if (type == ComponentType::FreeformFinSet && name == "points") {

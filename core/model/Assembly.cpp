@@ -224,7 +224,10 @@ MotorMountInfo mountInfo(const Component& c)
     // BodyTube and InnerTube hold a motor the same way: aft end + overhang, the tube's bore.
     if (c.type() == ComponentType::InnerTube) {
         const auto& t = static_cast<const InnerTube&>(c);
-        return {true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(), t.innerRadius(), c.absoluteX(), &c};
+        MotorMountInfo m{true, c.name(), c.absoluteX() + t.length() + t.motorOverhang(), t.innerRadius(), c.absoluteX(), &c, {}};
+        if (t.prop(InnerTube::ClusterCount) > 1)
+            m.instances = t.clusterOffsets();
+        return m;
     }
     if (c.type() == ComponentType::BodyTube) {
         const auto& t = static_cast<const BodyTube&>(c);

@@ -2,6 +2,7 @@
 // Flattened, absolute-position views of a design tree, computed once per snapshot and consumed
 // by aero, mass and simulation code (which never walk the tree in the hot loop).
 // All x positions are from the nose tip, positive aft, metres.
+#include "model/ClusterPattern.h"
 #include "model/FinSet.h"
 #include "model/MassProperties.h"
 #include "model/RecoveryDevice.h"
@@ -115,6 +116,9 @@ struct MotorMountInfo {
     double innerRadius_m = 0;
     double foreX_m = 0;      // the tube's fore end
     const Component* tube = nullptr;  // the mount itself (null when not found)
+    // A cluster's motor positions about the rocket's axis (InnerTube::clusterOffsets); empty for
+    // a single tube: one motor on the axis.
+    std::vector<LateralOffset> instances;
 };
 // The mount a body tube or inner tube makes (found = false for any other part).
 MotorMountInfo mountInfo(const Component& tube);

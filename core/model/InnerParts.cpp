@@ -3,12 +3,23 @@
 #include "model/BodyOfRevolution.h"
 #include "model/ShapedBody.h"
 
+#include <cmath>
+
 namespace loft {
 
 static const std::vector<PropertySpec>* innerTubeSpecs()
 {
     static const std::vector<PropertySpec> specs = [] {
-        auto s = withCommonSpecs(680, Quantity::Density, tubeSpecs(0.2, 0.0145, 0.0005));
+        std::vector<PropertySpec> own = tubeSpecs(0.2, 0.0145, 0.0005);
+        own.push_back({"cluster_count", "Cluster tubes", Quantity::Count, 1, 1, 64, false, {},
+                       "How many tubes (and motors) this cluster holds; 1 = a single tube on the axis"});
+        own.push_back({"cluster_arrangement", "Cluster arrangement", Quantity::Choice, 0, 0, 1, false,
+                       {"ring", "row"}, "The tubes on a circle or in a straight row"});
+        own.push_back({"cluster_scale", "Cluster spacing", Quantity::Ratio, 1, 0, 100, false, {},
+                       "Centre-to-centre spacing of neighbouring tubes in tube diameters (1 = touching)"});
+        own.push_back({"cluster_rotation", "Cluster rotation", Quantity::Angle, 0, -2 * M_PI, 2 * M_PI, false, {},
+                       "Angle of the first tube from the body's y axis"});
+        auto s = withCommonSpecs(680, Quantity::Density, std::move(own));
         s[Component::AxialMethodP].defaultValue = static_cast<double>(AxialMethod::Bottom);
         return s;
     }();
@@ -20,6 +31,13 @@ InnerTube::InnerTube() : Component(ComponentType::InnerTube, innerTubeSpecs(), "
 MassProperties InnerTube::computedMass() const
 {
     return tubeMass(outerRadius(), innerRadius(), length(), prop(DensityP));
+}
+
+std::vector<LateralOffset> InnerTube::clusterOffsets() const
+{
+    return loft::clusterOffsets(static_cast<int>(prop(ClusterCount)),
+                                static_cast<ClusterArrangement>(static_cast<int>(prop(ClusterArrangementP))),
+                                outerRadius(), prop(ClusterScale), prop(ClusterRotation));
 }
 
 double parentInnerRadius(const Component& c)

@@ -72,6 +72,15 @@ double PodSet::length() const
     return L;
 }
 
+std::vector<LateralOffset> PodSet::instanceOffsets() const
+{
+    std::vector<LateralOffset> out;
+    const double d = radialDistance_m();
+    for (int i = 0; i < std::max(1, instanceCount()); ++i)
+        out.push_back({d * std::cos(instanceAngle_rad(i)), d * std::sin(instanceAngle_rad(i))});
+    return out;
+}
+
 MassProperties PodSet::instancesMass(const MassProperties& one) const
 {
     const double n = std::max(1, instanceCount());

@@ -12,10 +12,17 @@
 // drag at their own axial position (model/Assembly.h: RocketGeometry::pods). The set itself has
 // no mass or area of its own.
 //
+// A set may hold a motor (motorRef, motorSettings, motor: as a Stage's), in the mount its
+// instance holds (findMotorMount of the set), one copy per instance at the instance's place
+// (sim/FlightSetup.h: MountedMotor::instances). A pod set's motor lights with its stage (at
+// launch in the aft-most stage); in a .loft file it is the set's <motor> element.
+//
 // A booster set is a stage beside the body: its motor lights at launch, it separates by its own
 // rule (the choices and meaning of a Stage's separation_event, model/Rocket.h) and its delay,
 // and it flies on as a body of its own with its own recovery devices (sim/FlightSetup.cpp).
+#include "model/ClusterPattern.h"
 #include "model/Component.h"
+#include "model/MotorSettings.h"
 
 #include <memory>
 
@@ -36,10 +43,28 @@ public:
     // Mass of everything below the set, once per instance, in the set's local frame (x from
     // its fore end) with the instances' inertia about the rocket's axis.
     MassProperties instancesMass(const MassProperties& oneInstance) const;
+    // Where each instance's axis sits across the rocket's (model/ClusterPattern.h): radial
+    // distance at instanceAngle_rad from the body's y axis.
+    std::vector<LateralOffset> instanceOffsets() const;
+
+    // The motor of each instance, as a Stage's: a reference (empty: none), the design's numbers
+    // for it, and, when a reference cannot name it, the exact curve (set by the .ork importer;
+    // not written to .loft files, motorRef is). Immutable, shared between copies.
+    std::string motorRef;
+    MotorSettings motorSettings;
+    std::shared_ptr<const Motor> motor;
+    bool hasMotor() const { return motor || !motorRef.empty(); }
 
 protected:
     PodSet(ComponentType t, const std::vector<PropertySpec>* specs);
     std::unique_ptr<Component> cloneSelf() const override { return std::make_unique<PodSet>(); }
+    void copyExtraFrom(const Component& o) override
+    {
+        const auto& p = static_cast<const PodSet&>(o);
+        motorRef = p.motorRef;
+        motorSettings = p.motorSettings;
+        motor = p.motor;
+    }
 };
 
 class BoosterSet : public PodSet {
@@ -51,14 +76,10 @@ public:
     double motorDelay_s() const { return prop(MotorDelayP); }
     bool motorPlugged() const { return prop(MotorPluggedP) != 0.0; }
 
-    // The motor of each instance, lit at launch in its mount (findMotorMount of the set), as a
-    // Stage's exact curve: set by the .ork importer (not written to .loft files; a .loft booster
-    // set flies unpowered). Immutable, shared between copies.
-    std::shared_ptr<const Motor> motor;
+    // Its motor (PodSet::motorRef, motor) lights at launch.
 
 protected:
     std::unique_ptr<Component> cloneSelf() const override { return std::make_unique<BoosterSet>(); }
-    void copyExtraFrom(const Component& o) override { motor = static_cast<const BoosterSet&>(o).motor; }
 };
 
 // How many copies of `c` the rocket holds: the product of the instance counts of the sets

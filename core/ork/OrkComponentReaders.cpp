@@ -235,8 +235,21 @@ std::unique_ptr<Component> OrkRocketBuilder::innerTube(const pugi::xml_node& e, 
     }
     if (n > 1) {
         clusters_[t.get()] = n;
+        // The pattern places the motors, one per tube (model/ClusterPattern.h); assembleMotors
+        // (OrkFile.cpp) sets the count back to 1 where it folds the motors into one on the axis.
+        const std::string cc = OrkXmlContext::text(e, "clusterconfiguration").value_or("");
+        const bool row = cc.size() > 4 && cc.compare(cc.size() - 4, 4, "-row") == 0;
+        const bool known = row || cc == "double" || cc == "triangle" || cc == "square" || cc == "diamond"
+                           || (cc.size() > 5 && cc.compare(cc.size() - 5, 5, "-ring") == 0);
+        if (!known)
+            warn(e.child("clusterconfiguration"), "cluster configuration '" + cc + "' is read as a ring of "
+                                                     + std::to_string(n) + " tubes");
+        set(*t, "cluster_count", n, e.child("clusterconfiguration"));
+        set(*t, "cluster_arrangement", row ? 1 : 0, e.child("clusterconfiguration"));
+        set(*t, "cluster_scale", ctx_.number(e, "clusterscale", 1), e.child("clusterscale"));
+        set(*t, "cluster_rotation", degToRad(std::remainder(ctx_.number(e, "clusterrotation", 0), 360.0)), e.child("clusterrotation"));
         warn(e, "a cluster of " + std::to_string(n) + " tubes is one tube with " + std::to_string(n)
-                    + " times the mass (of it and its parts); its motors burn as a cluster of " + std::to_string(n));
+                    + " times the mass (of it and its parts) on the axis; its motors sit one in each tube");
     }
     if (const pugi::xml_node mm = e.child("motormount"))
         readMotorMount(*t, mm, stageNumber, standIn, n);

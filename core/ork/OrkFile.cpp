@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <set>
 #include <sstream>
 
 namespace loft {
@@ -135,15 +136,15 @@ Stage* stageOf(Component* c)
 }
 
 // An upper stage's motor as that stage's own (Stage::motor), with its ignition rule and ejection
-// delay; a cluster of N motors lit together is folded into one with N times the thrust and mass
-// (combineBurns, as the bottom stage's), on the axis: a symmetric pattern's thrust has no moment.
+// delay; a cluster's N motors fly one in each tube (sim/FlightSetup.h: MountedMotor::instances).
 // False if no Loft stage holds the mount, or the mount is inside a pod or booster set.
 bool assignStageMotor(const OrkXmlContext& ctx, const OrkMountedMotor& m, const Motor& single)
 {
     Stage* stage = stageOf(m.mount);
     if (!stage || instanceMultiplier(*m.mount) > 1)
         return false;
-    const Motor motor = m.clusterCount > 1 ? combineBurns({{&single, m.clusterCount, 0.0, 0.0}}) : single;
+    // A cluster's motors sit one in each of its tubes (the tube's cluster properties).
+    const Motor& motor = single;
     static const std::pair<const char*, IgnitionEvent> events[] = {
         {"automatic", IgnitionEvent::Automatic}, {"launch", IgnitionEvent::Launch},
         {"burnout", IgnitionEvent::LowerBurnout}, {"ejection", IgnitionEvent::LowerEjection},
@@ -158,10 +159,6 @@ bool assignStageMotor(const OrkXmlContext& ctx, const OrkMountedMotor& m, const 
     if (!known)
         ctx.warn({}, "motor", "ignition at '" + m.ignitionEvent + "' is not supported; Loft lights the motor of stage '"
                                   + stage->name() + "' automatically");
-    if (m.clusterCount > 1)
-        ctx.warn({}, "motor", "stage '" + stage->name() + "': a cluster of " + std::to_string(m.clusterCount) + " x "
-                                  + single.designation + " is flown as one motor of " + std::to_string(m.clusterCount)
-                                  + " times the thrust and mass; the design's motor is only " + single.id());
     stage->motor = std::make_shared<const Motor>(motor);
     stage->motorRef = single.id();
     PropertySet& p = stage->mutableProps();
@@ -175,16 +172,43 @@ bool assignStageMotor(const OrkXmlContext& ctx, const OrkMountedMotor& m, const 
 
 // A motor in a booster set goes to the set, lit at launch with the stage it is attached to
 // (OpenRocket lights a booster's "automatic" motor at launch): one motor per instance, no delay.
-// False when the set cannot fly it (a cluster in the set, a second motor, another ignition).
+// A cluster in the set's mount flies one motor per tube. False when the set cannot fly it (a
+// second motor, another ignition).
 bool assignBoosterMotor(const OrkMountedMotor& m, const Motor& motor, BoosterSet& set)
 {
-    if (set.motor || m.clusterCount > 1 || instanceMultiplier(*m.mount) != set.instanceCount()
+    if (set.motor || instanceMultiplier(*m.mount) != set.instanceCount()
         || (m.ignitionEvent != "automatic" && m.ignitionEvent != "launch") || m.ignitionDelay_s != 0)
         return false;
     set.motor = std::make_shared<const Motor>(motor);
+    set.motorRef = motor.id();
     PropertySet& p = set.mutableProps();
     p.set(BoosterSet::MotorPluggedP, m.ref.delay_s ? 0.0 : 1.0);
     p.set(BoosterSet::MotorDelayP, m.ref.delay_s ? std::clamp(*m.ref.delay_s, 0.0, 100.0) : 0.0);
+    m.mount->mutableProps().set("motor_mount", 1);
+    return true;
+}
+
+// The pod set whose instances hold `c` directly (the innermost set around it, if a pod set and
+// the only one), or null.
+PodSet* enclosingPodSet(Component& c)
+{
+    Component* p = c.parent();
+    while (p && !isInstanceSet(p->type()))
+        p = p->parent();
+    if (!p || p->type() != ComponentType::PodSet)
+        return nullptr;
+    auto* set = static_cast<PodSet*>(p);
+    return instanceMultiplier(c) == set->instanceCount() ? set : nullptr;
+}
+
+// A motor lit at launch in a pod set of the bottom stage goes to the set, one per instance in
+// its mount (model/PodSet.h), so a .loft keeps it; false when the set already holds one.
+bool assignPodMotor(const OrkMountedMotor& m, const Motor& motor, PodSet& set)
+{
+    if (set.hasMotor() || m.ignitionDelay_s != 0)
+        return false;
+    set.motor = std::make_shared<const Motor>(motor);
+    set.motorRef = motor.id();
     m.mount->mutableProps().set("motor_mount", 1);
     return true;
 }
@@ -197,6 +221,7 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
     const int bottom = rocket.activeStageNumbers.empty() ? 0 : rocket.activeStageNumbers.back();
     std::vector<OrkBurn> burns;
     std::vector<const OrkMountedMotor*> used;
+    std::set<const Component*> unfolded;  // cluster mounts whose motors fly one per tube
     for (const OrkMountedMotor& m : rocket.motors) {
         const std::string what = m.ref.manufacturer + " " + m.ref.designation + "-" + formatDelay(m.ref);
         if (m.standIn || !m.mount) {
@@ -213,8 +238,10 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
         if (!match.note.empty())
             ctx.warn({}, "motor", what + ": " + match.note);
         if (BoosterSet* set = enclosingBoosterSet(*m.mount)) {
-            if (assignBoosterMotor(m, *match.motor, *set))
+            if (assignBoosterMotor(m, *match.motor, *set)) {
+                unfolded.insert(m.mount);
                 continue;
+            }
             addUnfiredMotorMass(*m.mount, *match.motor, m.clusterCount);
             f.notModelled.push_back("motor " + what + " in booster set '" + set->name() + "' is not fired");
             ctx.warn({}, "motor", "motor " + what + " in booster set '" + set->name()
@@ -224,8 +251,10 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
         // "launch" lights a motor at launch in any stage, "automatic" only in the bottom stage
         // (above it "automatic" waits for the stage below, which needs staging).
         const bool atLaunch = m.ignitionEvent == "launch" || (m.ignitionEvent == "automatic" && m.stageNumber == bottom);
-        if (m.stageNumber != bottom && assignStageMotor(ctx, m, *match.motor))
+        if (m.stageNumber != bottom && assignStageMotor(ctx, m, *match.motor)) {
+            unfolded.insert(m.mount);
             continue;
+        }
         if (!atLaunch) {
             addUnfiredMotorMass(*m.mount, *match.motor, m.clusterCount);  // once per pod instance
             // "burnout" and "ejection" are of the stage below, and the bottom stage has none:
@@ -242,6 +271,10 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
                                       + m.ignitionEvent + "', which Loft cannot light there: it is carried but not fired");
             continue;
         }
+        if (PodSet* pods = enclosingPodSet(*m.mount); pods && m.stageNumber == bottom && assignPodMotor(m, *match.motor, *pods)) {
+            unfolded.insert(m.mount);
+            continue;
+        }
         if (m.ref.diameter_m > 0 && std::abs(match.motor->diameter_m - m.ref.diameter_m) > 1.5e-3)
             ctx.warn({}, "motor", what + ": the library curve is " + std::to_string(match.motor->diameter_m * 1000)
                                       + " mm wide, the file says " + std::to_string(m.ref.diameter_m * 1000) + " mm");
@@ -254,6 +287,18 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
         burns.push_back(b);
         used.push_back(&m);
     }
+    // A cluster alone in the bottom stage flies as its N motors, one in each tube; with other
+    // motors (or in pods) it is folded into the one combined motor on the axis, its tube a single
+    // one for the flight. Every other cluster's motor is not flown from its tubes.
+    const bool ownCluster = burns.size() == 1 && used.front()->clusterCount > 1
+                            && instanceMultiplier(*used.front()->mount) == 1;
+    if (ownCluster)
+        burns.front().count = 1;
+    if (ownCluster)
+        unfolded.insert(used.front()->mount);
+    for (const OrkMountedMotor& m : rocket.motors)
+        if (m.mount && m.clusterCount > 1 && !unfolded.count(m.mount))
+            m.mount->mutableProps().set("cluster_count", 1);
     if (burns.empty())
         return;
     // The first motor lit is the primary one (ties: tree order): it holds the motor's place in
@@ -278,6 +323,8 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
     f.burnCount = 0;
     for (const OrkBurn& b : sorted)
         f.burnCount += b.count;
+    if (ownCluster)
+        f.burnCount = used.front()->clusterCount;
     primary.mount->mutableProps().set("motor_mount", 1);
     f.design.motorRef = sorted.front().motor->id();
     // Ejection charge: the first motor (in lighting order) that has one; all plugged: none.
@@ -342,8 +389,11 @@ OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, 
         bool stageMotor = false;  // an upper stage's own motor, lit at launch or later
         for (const auto& c : f.design.rocket->children())
             stageMotor |= c->type() == ComponentType::Stage && static_cast<const Stage&>(*c).motor != nullptr;
+        f.design.rocket->visit([&](const Component& c) {
+            stageMotor |= isInstanceSet(c.type()) && static_cast<const PodSet&>(c).hasMotor();
+        });
         ctx.warn(d.rocket, "motor", stageMotor ? "the bottom stage of the flown configuration lights no motor: "
-                                                 "only the upper stages' own motors fire"
+                                                 "only the upper stages', pods' or boosters' own motors fire"
                                                : "the flown configuration holds no motor Loft can fire");
     }
     return f;

@@ -138,6 +138,14 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
     return dy;
 }
 
+Eigen::Vector3d FlightDynamics::thrustTorque(double t, const Eigen::Matrix3d& R) const
+{
+    const LateralOffset m = s_.thrustMoment(t);
+    if (m.y_m == 0 && m.z_m == 0)
+        return Vec3::Zero();
+    return R.col(1) * m.y_m + R.col(2) * m.z_m;
+}
+
 FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, FlightDiagnostics* d) const
 {
     FlightState dy = FlightState::Zero();
@@ -166,7 +174,7 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
     const Vec3 omegaPerp = omega - rollRate * axis;
 
     Vec3 force = thrust * axis - m.mass_kg * g * Vec3::UnitZ();  // thrust along +x (errata: eq. 41)
-    Vec3 torque = Vec3::Zero();
+    Vec3 torque = thrustTorque(t, R);
     FlightDiagnostics local;
     FlightDiagnostics& dg = d ? *d : local;
     dg.cp_m = m.cg_m;

@@ -63,6 +63,10 @@ private:
     FlightState railDerivative(double t, const FlightState& y, FlightDiagnostics* d) const;
     FlightState freeDerivative(double t, const FlightState& y, FlightDiagnostics* d) const;
     FlightState descentDerivative(double t, const FlightState& y, FlightDiagnostics* d) const;
+    // The moment of off-axis thrust (FlightSetup::thrustMoment) in the world frame, R the body
+    // -> world rotation; zero for motors on the axis and symmetric clusters of like motors. On
+    // the rail the rail carries it.
+    Eigen::Vector3d thrustTorque(double t, const Eigen::Matrix3d& R) const;
     // Axial drag coefficient at Mach `mach` from the chosen drag model, given the build-up's
     // value `buildUp` at this condition and its zero-alpha part `buildUpCd0`.
     double axialCoefficient(double mach, bool burning, double buildUp, double buildUpCd0) const;

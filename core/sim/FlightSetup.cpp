@@ -17,16 +17,31 @@ double FlightSetup::thrust(double t) const
     double f = 0;
     for (const MountedMotor& m : motors)
         if (t >= m.ignition_s)
-            f += perturbation.thrustScale / s * m.motor.thrust((t - m.ignition_s) / s);
+            f += m.copies() * perturbation.thrustScale / s * m.motor.thrust((t - m.ignition_s) / s);
     return f;
+}
+
+LateralOffset FlightSetup::thrustMoment(double t) const
+{
+    const double s = perturbation.burnTimeScale;
+    LateralOffset moment;  // (y, z) components of the body-frame moment
+    for (const MountedMotor& m : motors) {
+        if (t < m.ignition_s || (m.lever.y_m == 0 && m.lever.z_m == 0))
+            continue;
+        const double f = perturbation.thrustScale / s * m.motor.thrust((t - m.ignition_s) / s);
+        moment.y_m += m.lever.z_m * f;
+        moment.z_m -= m.lever.y_m * f;
+    }
+    return moment;
 }
 
 MassProperties FlightSetup::massAt(double t) const
 {
     MassProperties mass = dry;
     for (const MountedMotor& m : motors)
-        mass += motorMassAboutNose(m.motor, m.foreX_m,
-                                   t > m.ignition_s ? (t - m.ignition_s) / perturbation.burnTimeScale : 0.0);
+        mass += copiesAt(motorMassAboutNose(m.motor, m.foreX_m,
+                                            t > m.ignition_s ? (t - m.ignition_s) / perturbation.burnTimeScale : 0.0),
+                         m.instances);
     return mass;
 }
 
@@ -45,7 +60,7 @@ MassProperties FlightSetup::loadedMotorMass() const
 {
     MassProperties mass;
     for (const MountedMotor& m : motors)
-        mass += motorMassAboutNose(m.motor, m.foreX_m, 0);
+        mass += copiesAt(motorMassAboutNose(m.motor, m.foreX_m, 0), m.instances);
     return mass;
 }
 
@@ -220,6 +235,52 @@ void applyOptions(FlightSetup& s, const ResolvedDesign& resolved)
     }
 }
 
+// A pod or booster set's motor in the set's mount: one copy per instance (and per cluster tube
+// of the instance's mount), each at its instance's place across the axis, so a symmetric set of
+// like motors pushes on the axis.
+MountedMotor setMotor(const PodSet& set, const MotorMountInfo& mount, const Motor& motor, double ignition_s)
+{
+    const std::vector<LateralOffset> inMount = mount.instances.empty() ? std::vector<LateralOffset>{{}} : mount.instances;
+    std::vector<LateralOffset> at;
+    for (const LateralOffset& i : set.instanceOffsets())
+        for (const LateralOffset& c : inMount)
+            at.push_back({i.y_m + c.y_m, i.z_m + c.z_m});
+    MountedMotor m{motor, motorForeX(mount, motor), ignition_s, set.name(), {}, {}};
+    m.setInstances(std::move(at));
+    return m;
+}
+
+// The motors of the pod sets (and booster sets that fly attached) among the own parts of the
+// body's stages, each lit with its stage. `stages` are bodyOfStages(first, last)'s: stage k is
+// the rocket's first + k, and where the separating booster set was taken out of its parent the
+// later siblings sit one index lower than in the rocket.
+void addPodMotors(const StagedDesign& sd, const std::vector<const Stage*>& stages,
+                  size_t first, size_t last, FlightSetup& s)
+{
+    const bool boosterRemoved = sd.booster && last + 1 == sd.stageCount;
+    for (size_t k = 0; k < stages.size(); ++k)
+        visitOwnParts(*stages[k], [&](const Component& c) {
+            if (!isInstanceSet(c.type()))
+                return;
+            std::vector<int> path = indexPathOf(c);
+            path[0] += static_cast<int>(first);
+            const std::vector<int>& bp = sd.boosterPath;
+            if (boosterRemoved && path.size() == bp.size()
+                && std::equal(bp.begin(), bp.end() - 1, path.begin()) && path.back() >= bp.back())
+                ++path.back();
+            if (sd.booster && path == bp)
+                return;
+            const Motor* motor = sd.resolved.refs->setMotor(path);
+            if (!motor)
+                return;
+            const MotorMountInfo mount = findMotorMount(c);
+            if (!mount.found)
+                throw InputError({sd.resolved.design.sourcePath, 0, "motor mount"},
+                                 "'" + c.name() + "' has no tube to hold its motor");
+            s.motors.push_back(setMotor(static_cast<const PodSet&>(c), mount, *motor, sd.times[first + k].ignition_s));
+        });
+}
+
 // The body of stages first..last, flying from time `from` on, with its next separation (and,
 // through it, every later body).
 std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, size_t first, size_t last, double from)
@@ -247,7 +308,8 @@ std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, size_t firs
         if (!mount.found)
             throw InputError({design.sourcePath, 0, "motor mount"},
                              "stage '" + stages[k]->name() + "' has no tube to hold its motor");
-        MountedMotor m{*motor, motorForeX(mount, *motor), sd.times[i].ignition_s, stages[k]->name()};
+        MountedMotor m{*motor, motorForeX(mount, *motor), sd.times[i].ignition_s, stages[k]->name(), {}, {}};
+        m.setInstances(mount.instances);
         if (i + 1 == first + stages.size())
             nozzleRadius = 0.5 * motor->diameter_m;
         if (sd.warnings && first == 0 && last + 1 == sd.motors.size())
@@ -266,10 +328,10 @@ std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, size_t firs
         if (!mount.found)
             throw InputError({design.sourcePath, 0, "motor mount"},
                              "booster set '" + sd.booster->name() + "' has no tube to hold its motor");
-        for (int j = 0; j < sd.booster->instanceCount(); ++j)
-            s->motors.push_back({motor, motorForeX(mount, motor), sd.times[sd.stageCount].ignition_s,
-                                 sd.booster->name()});
+        s->motors.push_back(setMotor(*sd.booster, mount, motor, sd.times[sd.stageCount].ignition_s));
     }
+    if (!boosterOnly)
+        addPodMotors(sd, stages, first, last, *s);
     s->aero = std::make_shared<AeroModel>(s->geometry, nozzleRadius);
     for (size_t k = 0; k < stages.size(); ++k) {
         const StageTimes& t = sd.times[first + k];
@@ -337,7 +399,7 @@ FlightSetup buildSetup(const ResolvedDesign& resolved, const FlightPerturbation&
     if (sd.booster) {
         for (const Component* c = sd.booster; c->parent(); c = c->parent())
             sd.boosterPath.insert(sd.boosterPath.begin(), c->indexInParent());
-        const Motor* m = sd.booster->motor.get();
+        const Motor* m = refs.setMotor(sd.boosterPath);
         sd.motors.push_back(m);
         StageRules r;
         r.ignition = static_cast<int>(IgnitionEvent::Launch);

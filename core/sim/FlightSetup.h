@@ -29,7 +29,8 @@ struct FlightPerturbation {
     double chuteCdScale = 1;
 };
 
-// One motor of the body a FlightSetup flies, in its stage's mount.
+// One motor of the body a FlightSetup flies, in its stage's mount: one copy on the axis, or one
+// copy at each of `instances` (a cluster's tubes, a booster set's instances), all lit together.
 struct MountedMotor {
     Motor motor;
     double foreX_m = 0;            // fore end of the motor from the body's nose tip
@@ -37,7 +38,18 @@ struct MountedMotor {
     // never ignites in this flight and is carried at its loaded mass.
     double ignition_s = 0;
     std::string stage;             // the stage it belongs to
+    // Where each copy sits across the axis; empty: one copy on the axis. Set with setInstances.
+    std::vector<LateralOffset> instances;
+    // offsetSum(instances): the lever of the copies' equal thrusts, exactly zero for a pattern
+    // symmetric about the axis.
+    LateralOffset lever;
     bool fires() const { return std::isfinite(ignition_s) && motor.totalImpulse_ns() > 0; }
+    int copies() const { return instances.empty() ? 1 : static_cast<int>(instances.size()); }
+    void setInstances(std::vector<LateralOffset> at)
+    {
+        instances = std::move(at);
+        lever = offsetSum(instances);
+    }
 };
 
 struct FlightSetup;
@@ -95,8 +107,14 @@ struct FlightSetup {
     const Motor& liftoffMotor() const;
     // Every motor at its loaded mass (before any ignition), about the nose tip.
     MassProperties loadedMotorMass() const;
-    // Thrust at time t including the perturbation, N (every burning motor).
+    // Thrust at time t including the perturbation, N (every burning motor, every copy).
     double thrust(double t) const;
+    // The moment of the thrust about the body's axis line at time t, body frame (N m): each
+    // motor's copies push along +x at their offsets (y, z), so r x F = (0, z F, -y F) summed; the
+    // axial part of the lever is parallel to the thrust and adds nothing, so the moment is the
+    // same about any point of the axis (the CG). Exactly zero for symmetric clusters and booster
+    // sets of like motors (MountedMotor::lever), so those fly as they did on the axis.
+    LateralOffset thrustMoment(double t) const;
     // Whole-body mass properties at time t (dry + motors), CG from the nose tip.
     MassProperties massAt(double t) const;
     // Flight time of motor i's burnout (ignition + burn time, scaled); infinite if it never fires.

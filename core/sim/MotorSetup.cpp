@@ -129,6 +129,11 @@ MassProperties motorMassAboutNose(const Motor& motor, double foreX_m, double t)
     return {ms.mass_kg, foreX_m + ms.cg_m, ms.ixx_kgm2, ms.iyy_kgm2};
 }
 
+MassProperties motorMassInMount(const Motor& motor, const MotorMountInfo& mount, double t)
+{
+    return copiesAt(motorMassAboutNose(motor, motorForeX(mount, motor), t), mount.instances);
+}
+
 Motor applyMotorSettings(Motor m, const Design& design)
 {
     return applyMotorSettings(std::move(m), design.motorSettings, design);

@@ -32,6 +32,9 @@ Motor applyMotorSettings(Motor motor, const MotorSettings& settings, const Desig
 // inertias (about its own CG) at motor time t.
 double motorForeX(const MotorMountInfo& mount, const Motor& motor);
 MassProperties motorMassAboutNose(const Motor& motor, double foreX_m, double t);
+// The same for every copy of the motor a mount holds (a cluster's tubes, MotorMountInfo::
+// instances), each at its own place across the axis (model/ClusterPattern.h: copiesAt).
+MassProperties motorMassInMount(const Motor& motor, const MotorMountInfo& mount, double t);
 
 // The thrust-curve part only (crop/stretch, impulse, multiplier); `file` names errors.
 void reshapeThrust(Motor& motor, const MotorSettings& s, const std::string& file);

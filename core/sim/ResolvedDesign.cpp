@@ -1,5 +1,6 @@
 #include "sim/ResolvedDesign.h"
 
+#include "model/PodSet.h"
 #include "motor/ResolveMotor.h"
 #include "sim/MotorSetup.h"
 #include "util/Angles.h"
@@ -42,6 +43,35 @@ std::vector<std::optional<Motor>> resolveStageMotors(const Design& design)
     return out;
 }
 
+std::vector<int> indexPathOf(const Component& c)
+{
+    std::vector<int> path;
+    for (const Component* p = &c; p->parent(); p = p->parent())
+        path.insert(path.begin(), p->indexInParent());
+    return path;
+}
+
+std::vector<DesignReferences::SetMotor> resolveSetMotors(const Design& design)
+{
+    std::vector<DesignReferences::SetMotor> out;
+    design.rocket->visit([&](const Component& c) {
+        if (!isInstanceSet(c.type()))
+            return;
+        const auto& set = static_cast<const PodSet&>(c);
+        if (std::optional<Motor> m = resolveMountMotor(set.motor, set.motorRef, set.motorSettings, design))
+            out.push_back({indexPathOf(c), std::move(*m)});
+    });
+    return out;
+}
+
+const Motor* DesignReferences::setMotor(const std::vector<int>& path) const
+{
+    for (const SetMotor& s : setMotors)
+        if (s.path == path)
+            return &s.motor;
+    return nullptr;
+}
+
 namespace {
 
 // The design's weather file at its site, launch time and window; errors as the header says.
@@ -73,6 +103,7 @@ DesignReferences readReferences(const Design& design, const Motor* motor, Warnin
     DesignReferences r;
     r.motor = motor ? std::optional<Motor>(*motor) : resolveDesignMotor(design);
     r.stageMotors = resolveStageMotors(design);
+    r.setMotors = resolveSetMotors(design);
 
     if (!design.conditions.atmosphereTable.empty())
         r.atmosphereTable = Atmosphere::fromTable(design.resolvePath(design.conditions.atmosphereTable), warnings);

@@ -43,6 +43,15 @@ struct DesignReferences {
     // applied), by stage index from the top; nullopt where the stage has none. Empty for a
     // one-stage rocket.
     std::vector<std::optional<Motor>> stageMotors;
+    // The motor of each pod or booster set that holds one (PodSet::motorRef / motor, its
+    // settings applied), by the set's index path from the rocket (Component::indexInParent of
+    // each level); a draw's design has the same tree, so the paths hold for it too.
+    struct SetMotor {
+        std::vector<int> path;
+        Motor motor;
+    };
+    std::vector<SetMotor> setMotors;
+    const Motor* setMotor(const std::vector<int>& path) const;
     std::optional<DragTable> dragPowerOff, dragPowerOn;  // read for the table drag model only
     std::optional<Atmosphere> atmosphereTable;           // read when the conditions name one
     std::optional<WeatherSeries> weather;                // read when the conditions name a file
@@ -70,5 +79,10 @@ std::optional<Motor> resolveDesignMotor(const Design& design);
 // The motors of the stages above the aft-most, as DesignReferences::stageMotors holds them (the
 // stability panel's upper stacks). Throws InputError.
 std::vector<std::optional<Motor>> resolveStageMotors(const Design& design);
+// The motors of the design's pod and booster sets, as DesignReferences::setMotors holds them.
+// Throws InputError.
+std::vector<DesignReferences::SetMotor> resolveSetMotors(const Design& design);
+// The index path of `c` from the root of its tree.
+std::vector<int> indexPathOf(const Component& c);
 
 } // namespace loft

@@ -23,7 +23,7 @@ MassProperties loadedMotors(const Rocket& stack, size_t allStages, const Motor* 
         const MotorMountInfo mount = findMotorMount(stage);
         if (!mount.found)
             throw InputError({"", 0, "motor mount"}, "stage '" + stage.name() + "' has no tube to hold its motor");
-        mass += motorMassAboutNose(*m, motorForeX(mount, *m), 0);
+        mass += motorMassInMount(*m, mount, 0);
         *any = true;
     }
     return mass;
@@ -42,7 +42,7 @@ std::vector<StackStability> stackStability(const Rocket& rocket, const Motor* de
         try {
             const MotorMountInfo mount = findDesignMotorMount(rocket);
             if (designMotor && mount.found) {
-                s.motorMass = motorMassAboutNose(*designMotor, motorForeX(mount, *designMotor), 0);
+                s.motorMass = motorMassInMount(*designMotor, mount, 0);
                 s.hasMotor = true;
             }
             s.report = computeStability(rocket, s.hasMotor ? &s.motorMass : nullptr, mach, alpha_rad);

@@ -1,0 +1,90 @@
+// Motors of pod and booster sets survive a .loft: OpenRocket's example designs whose booster set
+// and pods carry motors (../shared/openrocket/examples), imported, flown, saved as .loft, opened
+// again and flown again give the same flight (the same motors in the same mounts: apogee, flight
+// time, every branch and event), and the saved file holds each set's <motor>.
+#include "NearCompare.h"
+#include "files/DesignFiles.h"
+#include "model/PodSet.h"
+#include "sim/FlightSetup.h"
+#include "sim/FlightSimulator.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <fstream>
+#include <sstream>
+
+using namespace loft;
+
+namespace {
+
+std::string example(const char* name)
+{
+    return std::string(LOFT_SHARED_DIR) + "/openrocket/examples/" + name;
+}
+
+int setMotorCount(const Design& d)
+{
+    int n = 0;
+    d.rocket->visit([&](const Component& c) {
+        n += isInstanceSet(c.type()) && static_cast<const PodSet&>(c).hasMotor();
+    });
+    return n;
+}
+
+FlightResult fly(const Design& d, double* liftoffThrust)
+{
+    const FlightSetup s = makeFlightSetup(resolveDesign(d));
+    *liftoffThrust = s.thrust(0.05);
+    return simulateFlight(s);
+}
+
+void checkRoundTrip(const char* file, const char* simulation, const char* setElement)
+{
+    const Design d = openDesign(example(file), nullptr, simulation);
+    QVERIFY2(setMotorCount(d) > 0, file);
+    double thrust = 0, thrustBack = 0;
+    const FlightResult a = fly(d, &thrust);
+    QVERIFY2(a.ok(), a.failureMessage.c_str());
+
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("design.loft").toStdString();
+    saveDesign(d, path);
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string loft = text.str();
+    const auto set = loft.find(std::string("<") + setElement + " ");
+    QVERIFY2(set != std::string::npos, setElement);
+    const auto end = loft.find(std::string("</") + setElement + ">", set);
+    QVERIFY2(loft.substr(set, end - set).find("<motor ref=\"") != std::string::npos, setElement);
+
+    const Design back = openDesign(path);
+    QCOMPARE(setMotorCount(back), setMotorCount(d));
+    const FlightResult b = fly(back, &thrustBack);
+    QVERIFY(thrust > 0);
+    LOFT_COMPARE_REL(thrustBack, thrust, 1e-12);
+    // The .loft writes 15 digits (formatLoftNumber); the adaptive steps make 1e-7 of that.
+    LOFT_COMPARE_REL(b.apogee_m, a.apogee_m, 1e-6);
+    LOFT_COMPARE_REL(b.flightTime_s, a.flightTime_s, 1e-6);
+    QCOMPARE(b.events.size(), a.events.size());
+    QCOMPARE(b.branches.size(), a.branches.size());
+    for (size_t i = 0; i < a.branches.size(); ++i) {
+        QCOMPARE(b.branches[i].branchName, a.branches[i].branchName);
+        LOFT_COMPARE_REL(b.branches[i].apogee_m, a.branches[i].apogee_m, 1e-6);
+    }
+}
+
+} // namespace
+
+class TestSetMotorRoundTrip : public QObject {
+    Q_OBJECT
+private slots:
+    void boosterSetMotors() { checkRoundTrip("Parallel booster staging.ork", "Simulation 1", "boosterset"); }
+    // The pods' two A10-3 beside the booster's B6-4 (the file's powered-pods simulations tumble
+    // in Loft today, docs/validation.md, and a tumbling flight amplifies any difference).
+    void podMotors() { checkRoundTrip("Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]", "podset"); }
+};
+
+QTEST_APPLESS_MAIN(TestSetMotorRoundTrip)
+#include "test_set_motor_roundtrip.moc"
