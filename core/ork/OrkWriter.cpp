@@ -230,7 +230,13 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         } else {
             number(e, "outerradius", p.get("outer_radius"));
             number(e, "thickness", p.get("thickness"));
-            text(e, "clusterconfiguration", "single");
+            // OpenRocket's names: "single", "double", "<N>-ring", "<N>-row" (its list holds a
+            // fixed set of counts; another N is written the same way and OpenRocket may not know it).
+            const int n = static_cast<int>(p.get("cluster_count"));
+            const bool row = p.get("cluster_arrangement") == 1;
+            text(e, "clusterconfiguration", n <= 1 ? "single" : n == 2 ? "double" : std::to_string(n) + (row ? "-row" : "-ring"));
+            number(e, "clusterscale", p.get("cluster_scale"));
+            number(e, "clusterrotation", radToDeg(p.get("cluster_rotation")));
         }
         if (&c == mount_ && anyMotor())
             motorMount(e, c);

@@ -94,7 +94,7 @@ void LiveAnalysis::recompute()
                 a.motorLength_m = m->length_m;
                 a.motorRadius_m = 0.5 * m->diameter_m;
                 a.motorForeX_m = motorForeX(mount, *m);
-                a.motorMass = motorMassAboutNose(*m, a.motorForeX_m, 0);
+                a.motorMass = motorMassInMount(*m, mount, 0);  // every copy of a cluster
                 motorPtr = &a.motorMass;
             }
         }
