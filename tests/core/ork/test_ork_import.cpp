@@ -354,7 +354,8 @@ void TestOrkImport::launchMassAndCgEqualOpenRockets()
             if (f.motor) {
                 const MotorMountInfo mount = findDesignMotorMount(*f.design.rocket);
                 const MotorMassState ms = f.motor->massState(0);
-                m += MassProperties{ms.mass_kg, mount.aftX_m - f.motor->length_m + ms.cg_m, 0, 0};
+                // One motor per tube of a cluster (model/ClusterPattern.h).
+                m += copiesAt({ms.mass_kg, mount.aftX_m - f.motor->length_m + ms.cg_m, 0, 0}, mount.instances);
             }
             // The upper stages' motors, each in its stage's mount.
             for (const auto& c : f.design.rocket->children()) {
@@ -363,17 +364,17 @@ void TestOrkImport::launchMassAndCgEqualOpenRockets()
                     continue;
                 const MotorMountInfo mount = findMotorMount(*st);
                 const MotorMassState ms = st->motor->massState(0);
-                m += MassProperties{ms.mass_kg, mount.aftX_m - st->motor->length_m + ms.cg_m, 0, 0};
+                m += copiesAt({ms.mass_kg, mount.aftX_m - st->motor->length_m + ms.cg_m, 0, 0}, mount.instances);
             }
-            // Each booster's motor, in its instance's mount.
+            // Each booster's and pod's motor, in its instance's mount.
             f.design.rocket->visit([&](const Component& c) {
-                const auto* b = dynamic_cast<const BoosterSet*>(&c);
+                const auto* b = isInstanceSet(c.type()) ? static_cast<const PodSet*>(&c) : nullptr;
                 if (!b || !b->motor)
                     return;
                 const MotorMountInfo mount = findMotorMount(*b);
                 const MotorMassState ms = b->motor->massState(0);
                 for (int i = 0; i < b->instanceCount(); ++i)
-                    m += MassProperties{ms.mass_kg, mount.aftX_m - b->motor->length_m + ms.cg_m, 0, 0};
+                    m += copiesAt({ms.mass_kg, mount.aftX_m - b->motor->length_m + ms.cg_m, 0, 0}, mount.instances);
             });
             const QString where = QFileInfo(file).fileName() + " / " + QString::fromStdString(s.name);
             QVERIFY2(std::abs(m.mass_kg - s.launchMass_kg) <= 0.015 * s.launchMass_kg,
@@ -733,9 +734,10 @@ void TestOrkImport::ringCopiesTabsAndClusters()
     LOFT_COMPARE_REL(named(r, "Cluster")->massProperties().mass_kg, 3 * tubeMassOf(0.0095, 0.009, 0.07, 680), 1e-12);
 }
 
-// 03.Three-stage.ork with its sustainer's mount made a "double" cluster: the stage fires two
-// J315R, which is (closed form) twice the single motor's thrust at every instant, twice its
-// impulse and twice its loaded and propellant mass.
+// 03.Three-stage.ork with its sustainer's mount made a "double" cluster: the stage holds one
+// J315R per tube, the two tubes (neighbours touching, scale 1) one outer radius either side of
+// the axis; the flight fires both (tests/core/sim/test_cluster_motors.cpp: twice the thrust and
+// the mass).
 void TestOrkImport::upperStageClusterFires()
 {
     const std::string path = (kOr + "/test-files/03.Three-stage.ork").toStdString();
@@ -751,11 +753,15 @@ void TestOrkImport::upperStageClusterFires()
     const Motor& m1 = *static_cast<const Stage&>(*one.design.rocket->children()[0]).motor;
     const Motor& m2 = *static_cast<const Stage&>(*two.design.rocket->children()[0]).motor;
     QCOMPARE(m1.designation, std::string("J315R"));
-    LOFT_COMPARE_REL(m2.totalImpulse_ns(), 2 * m1.totalImpulse_ns(), 1e-9);
-    LOFT_COMPARE_REL(m2.totalMass_kg, 2 * m1.totalMass_kg, 1e-9);
-    LOFT_COMPARE_REL(m2.propellantMass_kg, 2 * m1.propellantMass_kg, 1e-9);
-    for (double time : {0.05, 0.5, 1.0, 0.9 * m1.burnTime_s()})
-        LOFT_COMPARE_REL(m2.thrust(time), 2 * m1.thrust(time), 1e-9);
+    QCOMPARE(m2.designation, m1.designation);
+    LOFT_COMPARE_REL(m2.totalImpulse_ns(), m1.totalImpulse_ns(), 1e-12);
+    const Stage& sustainer = static_cast<const Stage&>(*two.design.rocket->children()[0]);
+    const MotorMountInfo mount = findMotorMount(sustainer);
+    QCOMPARE(mount.instances.size(), size_t(2));
+    const double r = static_cast<const InnerTube&>(*mount.tube).outerRadius();
+    LOFT_COMPARE_REL(std::hypot(mount.instances[0].y_m, mount.instances[0].z_m), r, 1e-12);
+    LOFT_COMPARE_ABS(mount.instances[0].y_m + mount.instances[1].y_m, 0.0, 1e-15);
+    QCOMPARE(findMotorMount(static_cast<const Stage&>(*one.design.rocket->children()[0])).instances.size(), size_t(0));
 }
 
 void TestOrkImport::unknownElementsWarn()

@@ -105,7 +105,10 @@ private slots:
         tube->setProperty(BodyTube::MotorMount, 1);
         boosters.addChild(std::move(tube));
         FlightSetup s = dragFreeSetup(d, sustainer);
-        QCOMPARE(s.motors.size(), size_t(3));  // the sustainer's and one per booster
+        QCOMPARE(s.motors.size(), size_t(2));  // the sustainer's and the boosters', one copy per instance
+        QCOMPARE(s.motors.back().copies(), 2);
+        QCOMPARE(s.thrustMoment(0.5 * tb).y_m, 0.0);  // two like boosters opposite: no moment
+        QCOMPARE(s.thrustMoment(0.5 * tb).z_m, 0.0);
         QVERIFY(s.nextSeparation);
         QCOMPARE(s.nextSeparation->stage, std::string("Boosters"));
         QCOMPARE(s.nextSeparation->time_s, tb);
@@ -133,8 +136,8 @@ private slots:
         QVERIFY(sep);
         QCOMPARE(sep->name, std::string("Boosters"));
         LOFT_COMPARE_REL(sep->velocity_mps, v1, 1e-6);
-        const FlightEvent* last = findEvent(r, "burnout", 2);  // the boosters' two, then the sustainer's
-        QVERIFY(last && !findEvent(r, "burnout", 3));
+        const FlightEvent* last = findEvent(r, "burnout", 1);  // the boosters' (one for the set), then the sustainer's
+        QVERIFY(last && !findEvent(r, "burnout", 2));
         LOFT_COMPARE_REL(last->time_s, 2 * tb, 1e-9);
         LOFT_COMPARE_REL(last->velocity_mps, v2, 1e-6);
         LOFT_COMPARE_REL(r.branches[0].apogee_m, z1 + v1 * v1 / (2 * kG), 1e-6);
