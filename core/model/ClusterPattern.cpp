@@ -14,7 +14,7 @@ std::vector<LateralOffset> clusterOffsets(int count, ClusterArrangement arrangem
     const double spacing = 2 * tubeOuterRadius_m * scale;  // centre to centre of neighbours
     std::vector<LateralOffset> out;
     for (int k = 0; k < n; ++k) {
-        double u = 0, angle = rotation_rad;
+        double u = 0, angle = rotation_rad;  // a row's copies lie along the turned y axis
         if (arrangement == ClusterArrangement::Row) {
             u = (k - 0.5 * (n - 1)) * spacing;
         } else {
@@ -22,9 +22,20 @@ std::vector<LateralOffset> clusterOffsets(int count, ClusterArrangement arrangem
             u = spacing / (2 * std::sin(M_PI / n));
             angle += 2 * M_PI * k / n;
         }
-        out.push_back({u * std::cos(angle), u * std::sin(angle)});
+        out.push_back(offsetAt(u, angle));
     }
     return out;
+}
+
+LateralOffset offsetAt(double r, double angle)
+{
+    LateralOffset o{r * std::cos(angle), r * std::sin(angle)};
+    const double tiny = 1e-12 * std::abs(r);
+    if (std::abs(o.y_m) < tiny)
+        o.y_m = 0;
+    if (std::abs(o.z_m) < tiny)
+        o.z_m = 0;
+    return o;
 }
 
 LateralOffset offsetSum(const std::vector<LateralOffset>& at)

@@ -26,6 +26,11 @@ enum class ClusterArrangement { Ring = 0, Row = 1 };
 std::vector<LateralOffset> clusterOffsets(int count, ClusterArrangement arrangement, double tubeOuterRadius_m,
                                           double scale, double rotation_rad);
 
+// The offset at distance r and angle a from the body's y axis, with a component under 1e-12 r
+// set to exactly zero (cos 90 deg is 6e-17 in floating point), so that copies on opposite sides
+// (two pod sets at 0 and 180 deg) cancel exactly.
+LateralOffset offsetAt(double r_m, double angle_rad);
+
 // The sum of the offsets, the lever of N equal thrusts: exactly zero when the positions are
 // symmetric about the axis (the sum's length under 1e-12 of the summed distances; rounding
 // would otherwise leave a moment of 1e-17 N m on a symmetric cluster of like motors).

@@ -77,7 +77,7 @@ std::vector<LateralOffset> PodSet::instanceOffsets() const
     std::vector<LateralOffset> out;
     const double d = radialDistance_m();
     for (int i = 0; i < std::max(1, instanceCount()); ++i)
-        out.push_back({d * std::cos(instanceAngle_rad(i)), d * std::sin(instanceAngle_rad(i))});
+        out.push_back(offsetAt(d, instanceAngle_rad(i)));
     return out;
 }
 
