@@ -1,0 +1,112 @@
+// Motors of pod and booster sets survive a .loft: OpenRocket's example designs whose booster set
+// and pods carry motors (../shared/openrocket/examples), imported, saved as .loft and opened
+// again give the same flight as the import flown by its motor references (the same motors in
+// the same mounts: apogee, flight time, every branch and event), and the saved file holds each
+// set's <motor>.
+#include "NearCompare.h"
+#include "files/DesignFiles.h"
+#include "model/PodSet.h"
+#include "sim/FlightSetup.h"
+#include "sim/FlightSimulator.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <fstream>
+#include <sstream>
+
+using namespace loft;
+
+namespace {
+
+std::string example(const char* name)
+{
+    return std::string(LOFT_SHARED_DIR) + "/openrocket/examples/" + name;
+}
+
+int setMotorCount(const Design& d)
+{
+    int n = 0;
+    d.rocket->visit([&](const Component& c) {
+        n += isInstanceSet(c.type()) && static_cast<const PodSet&>(c).hasMotor();
+    });
+    return n;
+}
+
+// The design as a .loft names its motors: by reference only, without the importer's exact
+// curves (which a .loft does not hold, Design::motor).
+Design byReference(Design d)
+{
+    d.motor.reset();
+    d.rocket->visitMutable([](Component& c) {
+        if (c.type() == ComponentType::Stage)
+            static_cast<Stage&>(c).motor.reset();
+        if (isInstanceSet(c.type()))
+            static_cast<PodSet&>(c).motor.reset();
+    });
+    return d;
+}
+
+FlightResult fly(const Design& d, double* liftoffThrust)
+{
+    const FlightSetup s = makeFlightSetup(resolveDesign(d));
+    *liftoffThrust = s.thrust(0.05);
+    return simulateFlight(s);
+}
+
+void checkRoundTrip(const char* file, const char* simulation, const char* setElement)
+{
+    const Design d = openDesign(example(file), nullptr, simulation);
+    QVERIFY2(setMotorCount(d) > 0, file);
+    double thrust = 0, thrustBack = 0;
+    const FlightResult imported = fly(d, &thrust);
+    QVERIFY2(imported.ok(), imported.failureMessage.c_str());
+    const FlightResult a = fly(byReference(d), &thrust);
+    // The library curve a reference names and OpenRocket's digest-matched one: the same flight
+    // to 1e-4 (measured: apogee 1e-7, flight time 3e-5).
+    LOFT_COMPARE_REL(a.apogee_m, imported.apogee_m, 1e-4);
+    LOFT_COMPARE_REL(a.flightTime_s, imported.flightTime_s, 1e-4);
+
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("design.loft").toStdString();
+    saveDesign(d, path);
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string loft = text.str();
+    const auto set = loft.find(std::string("<") + setElement + " ");
+    QVERIFY2(set != std::string::npos, setElement);
+    const auto end = loft.find(std::string("</") + setElement + ">", set);
+    QVERIFY2(loft.substr(set, end - set).find("<motor ref=\"") != std::string::npos, setElement);
+
+    const Design back = openDesign(path);
+    QCOMPARE(setMotorCount(back), setMotorCount(d));
+    const FlightResult b = fly(back, &thrustBack);
+    QVERIFY(thrust > 0);
+    LOFT_COMPARE_REL(thrustBack, thrust, 1e-12);
+    // Not bit for bit: a staged design without set motors differs as much after the same round
+    // trip (Two stage high power rocket.ork, measured: apogee 6e-7, flight time 8e-7; this
+    // change does not touch that); here apogee 1e-7, flight time 3e-5.
+    LOFT_COMPARE_REL(b.apogee_m, a.apogee_m, 1e-6);
+    LOFT_COMPARE_REL(b.flightTime_s, a.flightTime_s, 1e-4);
+    QCOMPARE(b.events.size(), a.events.size());
+    QCOMPARE(b.branches.size(), a.branches.size());
+    for (size_t i = 0; i < a.branches.size(); ++i) {
+        QCOMPARE(b.branches[i].branchName, a.branches[i].branchName);
+        LOFT_COMPARE_REL(b.branches[i].apogee_m, a.branches[i].apogee_m, 1e-4);  // measured 3e-5
+    }
+}
+
+} // namespace
+
+class TestSetMotorRoundTrip : public QObject {
+    Q_OBJECT
+private slots:
+    void boosterSetMotors() { checkRoundTrip("Parallel booster staging.ork", "Simulation 1", "boosterset"); }
+    // The pods' two A10-3 beside the booster's B6-4 (the file's powered-pods simulations tumble
+    // in Loft today, docs/validation.md, and a tumbling flight amplifies any difference).
+    void podMotors() { checkRoundTrip("Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]", "podset"); }
+};
+
+QTEST_APPLESS_MAIN(TestSetMotorRoundTrip)
+#include "test_set_motor_roundtrip.moc"
