@@ -1,5 +1,6 @@
 #include "files/DesignPaths.h"
 
+#include "model/PodSet.h"
 #include "motor/ResolveMotor.h"
 #include "util/RelativePath.h"
 
@@ -61,6 +62,15 @@ private:
     fs::path fromDir_, toDir_;
 };
 
+// The motors of pod and booster sets, wherever they sit in the tree.
+void rebaseSetMotors(const Rebase& r, Component& c)
+{
+    if (auto* set = dynamic_cast<PodSet*>(&c))
+        r.motor(set->motorRef, set->motorSettings);
+    for (const auto& child : c.children())
+        rebaseSetMotors(r, *child);
+}
+
 } // namespace
 
 void rebaseDesignPaths(Design& d, const std::string& newPath)
@@ -77,10 +87,12 @@ void rebaseDesignPaths(Design& d, const std::string& newPath)
     r.motor(d.motorRef, d.motorSettings);
     r.conditions(d.conditions);
     r.options(d.options);
-    if (d.rocket)
+    if (d.rocket) {
         for (const auto& child : d.rocket->children())
             if (auto* st = dynamic_cast<Stage*>(child.get()))
                 r.motor(st->motorRef, st->motorSettings);
+        rebaseSetMotors(r, *d.rocket);
+    }
     for (SimulationCase& c : d.simulations) {
         r.motor(c.motorRef, c.motorSettings);
         r.conditions(c.conditions);

@@ -148,6 +148,8 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
 
 Eigen::Vector3d FlightDynamics::thrustTorque(double t, const Eigen::Matrix3d& R) const
 {
+    if (t > thrustEnd_)  // no motor pushes (see thrustAt)
+        return Vec3::Zero();
     const LateralOffset m = s_.thrustMoment(t);
     if (m.y_m == 0 && m.z_m == 0)
         return Vec3::Zero();
