@@ -92,7 +92,7 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
 
     // Fin sets; the fins of every set overlapping this one along the same body interfere (eq. 3.54).
     std::vector<double> finRoughness;  // of each entry of fins_
-    auto addFins = [&](const std::vector<FinGeometry>& fins, const std::string& suffix) {
+    auto addFins = [&](const std::vector<FinGeometry>& fins, const std::string& suffix, double rotation) {
         for (const FinGeometry& f : fins) {
             const double a0 = f.xRootLeadingEdge_m, a1 = a0 + f.planform.rootChord_m;
             int parallel = 0;
@@ -103,12 +103,13 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
             }
             FinGeometry named = f;
             named.name += suffix;
+            named.rotation_rad += rotation;  // a pod instance turns its fins with it
             finRoughness.push_back(f.roughness_m);
             finDragOverridden_.push_back(f.dragOverridden);
             fins_.emplace_back(named, aRef_, dRef_, std::max(parallel, f.count));
         }
     };
-    addFins(g.fins, "");
+    addFins(g.fins, "", 0.0);
     const size_t ownBodies = bodies_.size();
     for (const Protuberance& p : g.protuberances)
         if (!p.dragOverridden)
@@ -139,7 +140,7 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
                 addBody(s, s.name + suffix);
                 podForm.push_back(f > 0 ? 1.0 + 1.0 / (2.0 * f) : 1.0);
             }
-            addFins(p.fins, suffix);
+            addFins(p.fins, suffix, p.instanceAngle_rad(i - 1));
             for (const Protuberance& pr : p.protuberances)
                 if (!pr.dragOverridden)
                     lugs_.push_back(pr);
@@ -187,7 +188,7 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
     }
 }
 
-std::vector<ComponentAero> AeroBuildUp::contributions(double mach, double alpha) const
+std::vector<ComponentAero> AeroBuildUp::contributions(double mach, double alpha, double crossFlow) const
 {
     if (!std::isfinite(mach) || mach < 0)
         mach = 0;
@@ -208,9 +209,10 @@ std::vector<ComponentAero> AeroBuildUp::contributions(double mach, double alpha)
         out.push_back(std::move(c));
     }
     for (const auto& f : fins_) {
-        ComponentAero c{f.name(), f.cnAlpha(mach, 0.0), f.cp_m(mach)};
+        const double roll = f.rollFactor(crossFlow);
+        ComponentAero c{f.name(), roll * f.cnAlpha(mach, 0.0), f.cp_m(mach)};
         if (!atZero)
-            c.cnAlpha = f.cn(mach, alpha) / alpha;
+            c.cnAlpha = roll * f.cn(mach, alpha) / alpha;
         out.push_back(std::move(c));
     }
     for (const auto& t : tubeFins_) {

@@ -14,6 +14,7 @@
 #include "aero/TubeFinAero.h"
 #include "model/Assembly.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -57,8 +58,13 @@ public:
     double length_m() const { return length_; }
     double baseArea_m2() const { return baseArea_; }
 
-    // Per body segment (in order), per fin set, then per tube fin set, at this Mach and angle of attack.
-    std::vector<ComponentAero> contributions(double mach, double alpha_rad) const;
+    // Per body segment (in order), per fin set, then per tube fin set, at this Mach and angle of
+    // attack. crossFlowAngle_rad: the direction of the cross flow about the rocket's axis, in the
+    // fins' angle convention (FinAero::rollFactor): sets of 1 or 2 fins give eq. 3.52 at it; NaN
+    // (the default) takes their roll-angle average, as the flight does.
+    std::vector<ComponentAero> contributions(double mach, double alpha_rad,
+                                             double crossFlowAngle_rad = kRollAveraged) const;
+    static constexpr double kRollAveraged = std::numeric_limits<double>::quiet_NaN();
 
     // Sums over the body segments (linear CN_alpha, its moment about the tip, lift and its moment);
     // the linear sums include the tube fin sets, whose normal force is linear in sin(alpha) too.

@@ -109,7 +109,8 @@ double FinAero::finCountInterference(int n)
 FinAero::FinAero(const FinGeometry& f, double refArea, double refLength, int interferenceFinCount)
     : name_(f.name), count_(std::max(0, f.count)), refArea_(refArea), refLength_(refLength),
       xRoot_(f.xRootLeadingEdge_m), bodyRadius_(std::max(0.0, f.bodyRadius_m)),
-      thickness_(std::max(0.0, f.thickness_m)), cant_(f.cant_rad), section_(f.crossSection),
+      thickness_(std::max(0.0, f.thickness_m)), cant_(f.cant_rad),
+      rotation_(std::isfinite(f.rotation_rad) ? f.rotation_rad : 0.0), section_(f.crossSection),
       sectionSlope_(f.liftSlope_perRad > 0 ? f.liftSlope_perRad : 2 * M_PI), slopeTable_(f.liftSlopeByMach)
 {
     const FinPlanform& pf = f.planform;
@@ -302,6 +303,20 @@ double FinAero::cnAlpha(double mach, double alpha) const
         return 0.0;
     const double a = std::clamp(std::min(alpha, M_PI - alpha), 0.0, kFinStallAngle_rad);
     return setFactor_ * (singleFinCnAlphaLinear(mach) + singleFinCnAlphaCubic(mach) * a * a);
+}
+
+double FinAero::rollFactor(double theta) const
+{
+    // Techdoc eq. 3.52-3.53: fin k at angle Lambda_k = theta - phi_k to the cross flow gives
+    // sin^2(Lambda_k) of a fin's normal force; evenly spaced N >= 3 fins sum to N/2 at any theta.
+    if (count_ < 1 || count_ > 2 || !std::isfinite(theta))
+        return 1.0;
+    double sum = 0;
+    for (int k = 0; k < count_; ++k) {
+        const double s = std::sin(theta - rotation_ - 2 * M_PI * k / count_);
+        sum += s * s;
+    }
+    return sum / (0.5 * count_);
 }
 
 double FinAero::cn(double mach, double alpha) const

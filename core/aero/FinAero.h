@@ -17,7 +17,8 @@
 //             faded in with a smoothstep).
 // The set: (N/2) x fin-count interference (eq. 3.54: 1 up to 4 fins, 0.948, 0.913, 0.854, 0.810,
 // 0.75 for 5, 6, 7, 8, more parallel fins) x body interference 1 + r/(s + r) (eq. 3.56). N/2 is the
-// roll-angle average of sum sin^2(Lambda_k) for 1 or 2 fins and exact for N >= 3 (eq. 3.53).
+// roll-angle average of sum sin^2(Lambda_k) for 1 or 2 fins and exact for N >= 3 (eq. 3.53);
+// rollFactor() gives eq. 3.52 for 1 or 2 fins at a given direction of the cross flow.
 // Above a 20 deg stall angle the fin normal force is held (alpha is clamped).
 // CP: leading edge of the MAC + p(M) MAC, p = 0.25 up to M 0.5, eq. 3.35 from M 2, the quintic of
 // eq. 3.36 between; p is kept within [0.25, 0.5] (eq. 3.35 has a pole at A beta = 0.5 and drops
@@ -62,6 +63,11 @@ public:
     double singleFinCnAlphaLinear(double mach) const;  // (CN_alpha)_1, alpha -> 0 part
     double singleFinCnAlphaCubic(double mach) const;   // coefficient of alpha^2 in (CN_alpha)_1
     double setFactor() const { return setFactor_; }    // (N/2) x fin-count x body interference
+    // Eq. 3.52 over its roll average: sum_k sin^2(theta - phi_k) / (N/2), phi_k = rotation +
+    // 2 pi k / N the fins' angles about the rocket's axis and theta the direction of the cross
+    // flow measured the same way (OpenRocket's FlightConditions theta, its fin instances' x
+    // rotation). 1 for N >= 3 (the sum is N/2 at any theta) and for a NaN theta (the average).
+    double rollFactor(double crossFlowAngle_rad) const;
     // CN_alpha of the set at angle of attack alpha (stall-clamped), per rad.
     double cnAlpha(double mach, double alpha_rad) const;
     // Normal force coefficient of the set at alpha.
@@ -101,7 +107,7 @@ private:
     int count_ = 0;
     bool active_ = false;
     double refArea_ = 1, refLength_ = 1;
-    double xRoot_ = 0, bodyRadius_ = 0, thickness_ = 0, cant_ = 0;
+    double xRoot_ = 0, bodyRadius_ = 0, thickness_ = 0, cant_ = 0, rotation_ = 0;
     FinCrossSection section_ = FinCrossSection::Square;
     double sectionSlope_ = 2 * M_PI;  // 2D lift-curve slope at low speed, per rad
     std::vector<std::pair<double, double>> slopeTable_;  // (Mach, per rad); replaces sectionSlope_

@@ -5,7 +5,7 @@
 namespace loft {
 
 StabilityReport computeStability(const Rocket& rocket, const MassProperties* motor, double mach,
-                                 double alpha)
+                                 double alpha, double crossFlow)
 {
     const RocketGeometry g = buildGeometry(rocket);
     MassProperties m = dryMass(rocket);
@@ -18,7 +18,7 @@ StabilityReport computeStability(const Rocket& rocket, const MassProperties* mot
     r.cg_m = m.cg_m;
     r.length_m = g.length_m;
     r.referenceDiameter_m = g.referenceLength_m();
-    r.components = aero.contributions(mach, alpha);
+    r.components = aero.contributions(mach, alpha, crossFlow);
     double cna = 0, mom = 0;
     for (const auto& c : r.components) {
         cna += c.cnAlpha;

@@ -26,7 +26,10 @@ struct StabilityReport {
 };
 
 // motorAboutTip: the motor's mass properties with cg_m from the nose tip (nullptr = no motor).
+// crossFlowAngle_rad: the direction of the cross flow about the axis, for sets of 1 or 2 fins
+// (AeroBuildUp::contributions); NaN, the default, takes their roll-angle average.
 StabilityReport computeStability(const Rocket& rocket, const MassProperties* motorAboutTip,
-                                 double mach, double alpha_rad);
+                                 double mach, double alpha_rad,
+                                 double crossFlowAngle_rad = AeroBuildUp::kRollAveraged);
 
 } // namespace loft

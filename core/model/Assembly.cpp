@@ -72,6 +72,7 @@ void collectParts(const Component& root, BodyParts out, std::vector<PodGeometry>
             p.name = c.name();
             p.instances = instances * std::max(1, set.instanceCount());
             p.radialDistance_m = set.radialDistance_m();
+            p.angleOffset_rad = set.angleOffset_rad();
             double podGuide = -1;
             // Tube fins on a pod are not modelled (PodGeometry has none): they are dropped here.
             std::vector<TubeFinGeometry> podTubeFins;
@@ -103,6 +104,7 @@ void collectParts(const Component& root, BodyParts out, std::vector<PodGeometry>
             fins.push_back({c.name(), c.absoluteX(), f.count(), f.planform(), f.thickness(),
                               f.cant_rad(), f.crossSection(), f.bodyRadius(), c.roughness_m(),
                               f.liftSlope_perRad(), f.liftSlopeTable()});
+            fins.back().rotation_rad = f.rotation_rad();
             break;
         }
         case ComponentType::TubeFinSet: {

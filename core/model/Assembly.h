@@ -8,6 +8,8 @@
 #include "model/Rocket.h"
 #include "model/Shape.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -42,6 +44,9 @@ struct FinGeometry {
     // liftSlope_perRad (FinSet::liftSlopeTable).
     std::vector<std::pair<double, double>> liftSlopeByMach;
     bool dragOverridden = false;  // a C_D override covers it (RocketGeometry::cdOverride)
+    // The first fin's angle about the rocket's axis (FinSet::rotation_rad, plus the angle of the
+    // pod instance it sits on: see PodGeometry::instanceAngle_rad).
+    double rotation_rad = 0;
 };
 
 struct Protuberance {
@@ -75,6 +80,11 @@ struct PodGeometry {
     std::string name;
     int instances = 1;
     double radialDistance_m = 0;
+    double angleOffset_rad = 0;  // of the first instance about the rocket's axis
+    // Instance i's angle, the instances spread evenly from angleOffset_rad (a pod set inside a
+    // pod set is taken as one set of instances * count spread evenly: an approximation of its
+    // angles, which only the normal force of 1- and 2-fin sets on it depends on).
+    double instanceAngle_rad(int i) const { return angleOffset_rad + 2 * M_PI * i / std::max(1, instances); }
     std::vector<BodySegment> body;  // fore to aft; empty for a set of fins on a phantom tube
     std::vector<FinGeometry> fins;
     std::vector<Protuberance> protuberances;

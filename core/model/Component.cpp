@@ -196,6 +196,9 @@ bool Component::canHaveChild(ComponentType t) const
     case T::BoosterSet: return t == T::NoseCone || t == T::BodyTube || t == T::Transition;
     case T::NoseCone:
     case T::Transition:
+        // Fins on a nose cone or transition (OpenRocket allows them) take the body radius at
+        // their root leading edge (FinSet::bodyRadius), as OpenRocket's fin-body interference does.
+        return internal || t == T::TrapezoidalFinSet || t == T::EllipticalFinSet || t == T::FreeformFinSet;
     case T::InnerTube: return internal;
     default: return false;
     }

@@ -85,6 +85,9 @@ std::vector<PropertySpec> finSpecs(std::vector<PropertySpec> own)
         {"lift_slope", "Section lift-curve slope", Quantity::Ratio, 0, 0, 20, false, {},
          "Per radian, of the fins' airfoil at low speed (e.g. from its lift curve); 0: a thin flat "
          "plate's 2 pi"},
+        {"rotation", "Rotation", Quantity::Angle, 0, -2 * M_PI, 2 * M_PI, false, {},
+         "Angle of the first fin about the body axis; the others follow evenly. Sets the normal "
+         "force of one or two fins for a given cross-flow direction"},
     };
     for (auto& o : own)
         s.push_back(std::move(o));

@@ -30,8 +30,11 @@ void planformCrossings(const std::vector<std::pair<double, double>>& points, dou
 
 class FinSet : public Component {
 public:
-    enum Property { FinCount = CommonCount, Thickness, CantAngle, CrossSectionP, LiftSlope, FirstOwn };
+    enum Property { FinCount = CommonCount, Thickness, CantAngle, CrossSectionP, LiftSlope, Rotation, FirstOwn };
     int count() const { return static_cast<int>(prop(FinCount)); }
+    // The first fin's angle about the body axis (OpenRocket's <rotation>); the others follow at
+    // 2 pi / count. It matters for the normal force of a set of 1 or 2 fins (FinAero.h).
+    double rotation_rad() const { return prop(Rotation); }
     double thickness() const { return prop(Thickness); }
     double cant_rad() const { return prop(CantAngle); }
     double liftSlope_perRad() const { return prop(LiftSlope); }  // 0: flat plate
@@ -59,7 +62,7 @@ private:
     std::vector<std::pair<double, double>> liftSlopeTable_;
 };
 
-// Specs: count, thickness, cant, cross_section; then `own`.
+// Specs: count, thickness, cant, cross_section, lift_slope, rotation; then `own`.
 std::vector<PropertySpec> finSpecs(std::vector<PropertySpec> own);
 
 class TrapezoidalFinSet : public FinSet {

@@ -333,6 +333,13 @@ std::unique_ptr<Component> OrkRocketBuilder::finSet(const pugi::xml_node& e)
         set(*f, "count", *n, e.child("fincount"));
     setFrom(*f, "thickness", e, "thickness");
     setFrom(*f, "cant", e, "cant", kRadiansPerDegree);
+    // <rotation> (deg): the first fin's angle about the body; OpenRocket 23+ also writes it as
+    // <angleoffset>. A file with neither has the first fin at 0.
+    for (const char* tagName : {"rotation", "angleoffset"})
+        if (const auto a = ctx_.number(e, tagName)) {
+            set(*f, "rotation", std::remainder(*a * kRadiansPerDegree, 2 * M_PI), e.child(tagName));
+            break;
+        }
     if (const auto cs = OrkXmlContext::text(e, "crosssection")) {
         const int i = *cs == "square" ? 0 : *cs == "rounded" ? 1 : *cs == "airfoil" ? 2 : -1;
         if (i < 0)

@@ -498,7 +498,7 @@ Component* OrkRocketBuilder::addTo(Component& parent, std::unique_ptr<Component>
     }
     if (parent.canHaveChild(c->type()))
         return &parent.addChild(std::move(c));
-    // Loft places fins only on body tubes, and lugs and buttons only outside them: a part
+    // Loft places fins only on body tubes, nose cones and transitions, and lugs and buttons only outside them: a part
     // elsewhere keeps its mass at its place and loses its aerodynamics.
     const std::string what = std::string(typeLabel(c->type())) + " '" + c->name() + "' on a "
                              + typeLabel(parent.type());

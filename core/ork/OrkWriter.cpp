@@ -245,7 +245,9 @@ void Writer::component(pugi::xml_node parent, const Component& c)
                                                                    : "freeformfinset");
         common(e, c, true);
         number(e, "fincount", f.count());
-        number(e, "rotation", 0);
+        // OpenRocket 23+ reads the first fin's angle from <angleoffset>, older releases from <rotation>.
+        number(e, "angleoffset", f.rotation_rad() * kDegreesPerRadian).append_attribute("method") = "relative";
+        number(e, "rotation", f.rotation_rad() * kDegreesPerRadian);
         text(e, "finish", p.choiceName(Component::FinishP));
         material(e, c, "material", Component::DensityP, "bulk");
         number(e, "thickness", f.thickness());

@@ -94,6 +94,7 @@ const std::set<std::pair<QString, QString>> kHeld = {
     {"asimple.ork", "Simulation 3 - too short delay"},
     {"asimple.ork", "Simulation 4"},
     {"asimple.ork", "Simulation 5"},
+    {"Deployable payload.ork", "Simulation 1"},  // since the part's apogee counts its climb in the stack
     {"Deployable payload.ork", "Simulation 2"},
     {"Deployable payload.ork", "Simulation 4"},
     {"Deployable payload.ork", "Simulation 5"},
@@ -108,17 +109,26 @@ const std::set<std::pair<QString, QString>> kHeld = {
     {"Parallel booster staging.ork", "Simulation 1"},
     {"Parallel booster staging.ork", "Simulation 2"},
     {"Tube fin rocket.ork", "Simulation 1"},  // since tube fin sets are modelled (issue 11)
+    // Since fin sets of one or two fins give eq. 3.52 at the cross-flow direction in `stability`
+    // and fins on a nose cone have aerodynamics (issue 11).
+    {"Pods--airframes and winglets.ork", "Simulation 1"},
+    {"Pods--airframes and winglets.ork", "Simulation 2"},
+    {"Pods--airframes and winglets.ork", "Simulation 3"},
+    {"Pods--airframes and winglets.ork", "Simulation 4"},
+    {"Pods--airframes and winglets.ork", "Simulation 5"},
 };
-constexpr int kHeldCount = 48;
+constexpr int kHeldCount = 54;
 
 // Flights Loft flies completely that are still not held, and why (shown in their table).
 const std::map<std::pair<QString, QString>, QString> kNotHeldWhy = {
-    // Apogee within the targets since pod sets fly (-1.4 %, -0.6 %), but the liftoff CP lies
-    // 30 mm (4 % of the length) ahead of OpenRocket's, not yet explained: not held until it is.
     {{"Pods--powered with recovery deployment.ork", "Sustainer Only [Turn Off Booster]"},
-     "liftoff CP 30 mm ahead of OpenRocket's (pod sets), not yet explained"},
+     "liftoff CP 6 mm ahead of OpenRocket's (pod sets)"},
     {{"Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]"},
-     "liftoff CP 29 mm ahead of OpenRocket's (pod sets), not yet explained"},
+     "liftoff CP 6 mm ahead of OpenRocket's (pod sets)"},
+    // The ejection charge fires 0.5 s before apogee ("too short delay"): OpenRocket's optimum
+    // delay 4.84 s, Loft's 5.60 s (more than 5 % of the time to apogee).
+    {{"Deployable payload.ork", "Simulation 3 - too short delay"},
+     "optimum ejection delay 5.60 s, OpenRocket's 4.84 s"},
 };
 
 struct Flight {
@@ -227,6 +237,18 @@ void compareDrag(const OrkFlight& f, const FlightSetup& setup, Flight& out)
 constexpr double kLiftoffMassTol = 0.015, kLiftoffLengthTol = 0.005;  // of the mass; of the length
 constexpr double kLiftoffAlpha_rad = 5.0 * M_PI / 180.0;
 
+// The direction of the cross flow about the rocket's axis at liftoff, in OpenRocket's body frame
+// (its FlightConditions theta = atan2(v_y, v_x) of the airspeed in the rocket's frame, the angle
+// its fin instances' x rotation is measured from; AbstractSimulationStepper): the rocket leaves
+// the rail unrolled, its body x and y turned from east and north by 90 deg - rod direction, and
+// the lateral airspeed is the wind's, along its direction. So theta = rod direction - wind
+// direction (both clockwise from north; modulo pi, which sin^2 does not see). Only sets of one
+// or two fins depend on it (FinAero::rollFactor).
+double liftoffCrossFlowAngle(const LaunchConditions& c)
+{
+    return c.get(LaunchConditions::RailAzimuth) - c.get(LaunchConditions::WindFrom);
+}
+
 // OpenRocket's stored liftoff state against Loft's `stability` (computeStability with every
 // motor loaded, as loft-cli stability) at the Mach and angle of attack of OpenRocket's first data
 // point with an angle of attack under 5 deg (before it the rocket sits on the pad in the wind,
@@ -250,7 +272,8 @@ void compareLiftoff(const OrkFlight& f, const FlightSetup& setup, Flight& out)
     }
     const MassProperties motors = setup.loadedMotorMass();
     const StabilityReport r = computeStability(*f.design.rocket, &motors, std::isfinite(l.mach) ? l.mach : 0.0,
-                                               std::isfinite(l.alpha_deg) ? l.alpha_deg * M_PI / 180.0 : 0.0);
+                                               std::isfinite(l.alpha_deg) ? l.alpha_deg * M_PI / 180.0 : 0.0,
+                                               liftoffCrossFlowAngle(f.design.conditions));
     l.mass = r.mass_kg;
     l.cg = r.cg_m;
     l.cp = std::isfinite(l.orCp) ? r.cp_m : NAN;
@@ -263,20 +286,6 @@ bool liftoffMet(const Flight::Liftoff& l)
 {
     return std::abs(rel(l.mass, l.orMass)) <= kLiftoffMassTol && std::abs(l.cg - l.orCg) <= kLiftoffLengthTol * l.length
            && std::abs(l.cp - l.orCp) <= kLiftoffLengthTol * l.length;
-}
-
-// Held flights whose liftoff CP differs for a known reason (docs/validation.md, "Where Loft
-// differs"): the HyperTEK designs' two-fin canard set, whose normal force Loft averages over the
-// roll angle (N/2, techdoc eq. 3.53) where OpenRocket evaluates eq. 3.52 at the flight's roll
-// angle. Their mass and CG are still held.
-const std::set<QString> kLiftoffCpExplained = {"Simulation extensions.ork", "Simulation scripting.ork"};
-
-bool liftoffHeldMet(const Flight& f)
-{
-    Flight::Liftoff l = f.liftoff;
-    if (kLiftoffCpExplained.count(f.file))
-        l.cp = l.orCp;
-    return liftoffMet(l);
 }
 
 // OpenRocket's landing point: the last stored point of the main branch's series.
@@ -363,9 +372,21 @@ Flight fly(const QString& path, const QMap<QString, QString>& row)
             out.east = r.landingEast_m;
             out.north = r.landingNorth_m;
             landingInMeanWind(f, out, w);
+            // OpenRocket's data branch of a separated part starts at launch (the stack's data up
+            // to the separation is copied into it), so its highest altitude is the stack's apogee
+            // when the part separates after that apogee (Deployable payload, Simulation 1: the
+            // booster at the ejection 0.9 s after apogee). The same for Loft's part: the higher
+            // of its own apogee and, if it separated after the stack's apogee, that one.
+            std::vector<double> separations;
+            for (const FlightEvent& e : r.events)
+                if (e.type == "separation")
+                    separations.push_back(e.time_s);
             const size_t n = r.branches.size();
             for (size_t i = 0; i < n; ++i) {
-                Flight::Branch b{QString::fromStdString(r.branches[i].branchName), NAN, r.branches[i].apogee_m};
+                double top = r.branches[i].apogee_m;
+                if (i < separations.size() && separations[i] >= r.timeToApogee_s)
+                    top = std::max(top, r.apogee_m);
+                Flight::Branch b{QString::fromStdString(r.branches[i].branchName), NAN, top};
                 if (s.branchApogees_m.size() == n + 1)
                     b.orApogee = s.branchApogees_m[n - i];
                 out.branches.push_back(b);
@@ -410,7 +431,7 @@ QString liftoffRow(const std::vector<Flight>& flights, QStringList& failures)
             worst = d;
             worstName = f.file + " / " + f.sim;
         }
-        if (f.gated && !liftoffHeldMet(f))
+        if (f.gated && !liftoffMet(l))
             failures << QString("%1 / %2: liftoff state mass %3 (%4 kg), CG %5 m (%6 m), CP %7 m (%8 m)")
                             .arg(f.file, f.sim, num(l.mass, 3), num(l.orMass, 3), num(l.cg, 3), num(l.orCg, 3),
                                  num(l.cp, 3), num(l.orCp, 3));
@@ -697,8 +718,8 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
     out << "## Flights Loft models completely\n\n";
     table(true);
     out << "## Other stored simulations\n\n"
-        << "Flown as far as Loft can (fins on a nose cone or transition are carried as mass without "
-           "aerodynamics, motors Loft cannot light are not fired; simulation extensions do not run).\n\n";
+        << "Flown as far as Loft can (motors Loft cannot light are not fired; simulation extensions "
+           "do not run).\n\n";
     table(false);
 
     // Separated branches: target 10 % of the apogee of the stored branch's series.

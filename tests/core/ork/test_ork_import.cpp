@@ -322,6 +322,17 @@ void TestOrkImport::everyFileOpensAndListsWhatIsNotModelled()
         first.design.rocket->visit([&](const Component& c) { sets += c.type() == ComponentType::PodSet; });
         QVERIFY(sets >= 2);
     }
+    if (name == "Pods--airframes and winglets.ork") {
+        // The free-form 'Cockpit' on the nose cone is a fin set there (not mass only), and the
+        // fin sets keep their <rotation>: the right ventral fin's 150 deg.
+        QVERIFY(first.fullyModelled());
+        const Component* cockpit = named(*first.design.rocket, "Cockpit");
+        QVERIFY(cockpit && cockpit->type() == ComponentType::FreeformFinSet);
+        QCOMPARE(cockpit->parent()->type(), ComponentType::NoseCone);
+        const auto* ventral = static_cast<const FinSet*>(named(*first.design.rocket, "Right ventral fin"));
+        QVERIFY(ventral);
+        LOFT_COMPARE_ABS(ventral->rotation_rad(), 150 * M_PI / 180, 1e-9);
+    }
     if (name == "Three stage low power rocket.ork")
         QVERIFY(first.fullyModelled() && first.activeStages == 3);  // staging is flown
     if (name == "03.Three-stage.ork") {
