@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <ostream>
 
 namespace loft::cli {
@@ -19,14 +20,17 @@ namespace {
 int runStability(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err)
 {
     std::set<std::string> values = flightValueOptions();
-    values.insert({"mach", "aoa"});
+    values.insert({"mach", "aoa", "cross-flow"});
     const Args args(argv, values, {"json", "help"});
     if (args.flag("help")) {
-        out << "Usage: loft-cli stability DESIGN [--mach M] [--aoa DEG] [--motor ...] [--json]\n"
+        out << "Usage: loft-cli stability DESIGN [--mach M] [--aoa DEG] [--cross-flow DEG] [--motor ...] [--json]\n"
                "Static stability with the motor loaded (at ignition): mass, CG, CP, CN-alpha,\n"
                "margin in calibers and in % of length, with each component's contribution.\n"
                "  --mach M      Mach number (default 0.3)\n"
                "  --aoa DEG     angle of attack (default 0)\n"
+               "  --cross-flow DEG  direction of the cross flow about the axis, measured as a fin\n"
+               "                set's rotation: sets of 1 or 2 fins take it (techdoc eq. 3.52);\n"
+               "                without it, their average over the roll angle\n"
                "  --json        print one JSON object\n";
         return Ok;
     }
@@ -37,6 +41,9 @@ int runStability(const std::vector<std::string>& argv, std::ostream& out, std::o
         throw UsageError("option --mach: must be between 0 and 10");
     if (aoa < 0 || aoa > 90)
         throw UsageError("option --aoa: must be between 0 and 90 degrees");
+    const std::optional<double> crossFlow = args.number("cross-flow");
+    if (crossFlow && !(std::abs(*crossFlow) <= 360))
+        throw UsageError("option --cross-flow: must be between -360 and 360 degrees");
     MassProperties motorMass;
     const MassProperties* motorPtr = nullptr;
     std::string motorId;
@@ -48,7 +55,8 @@ int runStability(const std::vector<std::string>& argv, std::ostream& out, std::o
     }
     StabilityReport s;
     try {
-        s = computeStability(*design.rocket, motorPtr, mach, degToRad(aoa));
+        s = computeStability(*design.rocket, motorPtr, mach, degToRad(aoa),
+                             crossFlow ? degToRad(*crossFlow) : AeroBuildUp::kRollAveraged);
     } catch (const InputError& e) {
         throw e.inFile(design.sourcePath);  // the geometry's checks know only values
     }

@@ -90,7 +90,9 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
     };
     addFaces(g.body, 1);
 
-    // Fin sets; the fins of every set overlapping this one along the same body interfere (eq. 3.54).
+    // Fin sets; the fins of every set on the same body part whose root chord overlaps this one's
+    // interfere (eq. 3.54; OpenRocket's FinSetCalc counts the fin sets of the fins' parent only,
+    // so sets on two tubes that meet, their chords touching at the joint, do not).
     std::vector<double> finRoughness;  // of each entry of fins_
     auto addFins = [&](const std::vector<FinGeometry>& fins, const std::string& suffix, double rotation) {
         for (const FinGeometry& f : fins) {
@@ -98,7 +100,8 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
             int parallel = 0;
             for (const FinGeometry& o : fins) {
                 const double b0 = o.xRootLeadingEdge_m, b1 = b0 + o.planform.rootChord_m;
-                if (b0 < a1 - 1e-9 && b1 > a0 + 1e-9)
+                const bool sameMount = f.mountId == 0 || o.mountId == 0 || f.mountId == o.mountId;
+                if (sameMount && b0 < a1 - 1e-9 && b1 > a0 + 1e-9)
                     parallel += o.count;
             }
             FinGeometry named = f;

@@ -105,6 +105,7 @@ void collectParts(const Component& root, BodyParts out, std::vector<PodGeometry>
                               f.cant_rad(), f.crossSection(), f.bodyRadius(), c.roughness_m(),
                               f.liftSlope_perRad(), f.liftSlopeTable()});
             fins.back().rotation_rad = f.rotation_rad();
+            fins.back().mountId = reinterpret_cast<std::uintptr_t>(c.parent());
             break;
         }
         case ComponentType::TubeFinSet: {

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -47,6 +48,9 @@ struct FinGeometry {
     // The first fin's angle about the rocket's axis (FinSet::rotation_rad, plus the angle of the
     // pod instance it sits on: see PodGeometry::instanceAngle_rad).
     double rotation_rad = 0;
+    // The body part the fins sit on, as an identity (0: not known, e.g. a geometry built by
+    // hand): fin-fin interference counts the sets on the same part only (AeroBuildUp).
+    std::uintptr_t mountId = 0;
 };
 
 struct Protuberance {

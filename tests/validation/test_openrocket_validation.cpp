@@ -116,15 +116,14 @@ const std::set<std::pair<QString, QString>> kHeld = {
     {"Pods--airframes and winglets.ork", "Simulation 3"},
     {"Pods--airframes and winglets.ork", "Simulation 4"},
     {"Pods--airframes and winglets.ork", "Simulation 5"},
+    // Since fin-fin interference counts the sets on the same tube only (eq. 3.54).
+    {"Pods--powered with recovery deployment.ork", "Sustainer Only [Turn Off Booster]"},
+    {"Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]"},
 };
-constexpr int kHeldCount = 54;
+constexpr int kHeldCount = 56;
 
 // Flights Loft flies completely that are still not held, and why (shown in their table).
 const std::map<std::pair<QString, QString>, QString> kNotHeldWhy = {
-    {{"Pods--powered with recovery deployment.ork", "Sustainer Only [Turn Off Booster]"},
-     "liftoff CP 6 mm ahead of OpenRocket's (pod sets)"},
-    {{"Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]"},
-     "liftoff CP 6 mm ahead of OpenRocket's (pod sets)"},
     // The ejection charge fires 0.5 s before apogee ("too short delay"): OpenRocket's optimum
     // delay 4.84 s, Loft's 5.60 s (more than 5 % of the time to apogee).
     {{"Deployable payload.ork", "Simulation 3 - too short delay"},
