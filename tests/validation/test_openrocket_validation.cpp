@@ -119,8 +119,9 @@ const std::set<std::pair<QString, QString>> kHeld = {
     // Since fin-fin interference counts the sets on the same tube only (eq. 3.54).
     {"Pods--powered with recovery deployment.ork", "Sustainer Only [Turn Off Booster]"},
     {"Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]"},
+    {"Pods--powered with recovery deployment.ork", "Powered Pods with Recovery Devices"},  // no longer tumbles
 };
-constexpr int kHeldCount = 56;
+constexpr int kHeldCount = 57;
 
 // Flights Loft flies completely that are still not held, and why (shown in their table).
 const std::map<std::pair<QString, QString>, QString> kNotHeldWhy = {
@@ -827,19 +828,24 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
            "the wind included; the values OpenRocket stored are close to the vertical descent rate "
            "in some files (OpenRocket 22, *01.One-stage.ork*) and to the speed over ground in "
            "others, so this column is compared loosely.\n"
-        << "- **Liftoff CP** (the *Liftoff state* table): pods, booster sets and tube fins are carried as "
-           "mass without aerodynamics, so those designs' CP misses. The HyperTEK designs (*Simulation "
-           "extensions.ork*, *Simulation scripting.ork*) hold a two-fin canard set (CONTROL) and three "
-           "single-fin sets 120 deg apart on one tube. For one or two fins Loft takes the roll-angle average, "
-           "N/2 times a single fin's CN_alpha (techdoc eq. 3.53); OpenRocket evaluates eq. 3.52, the sum of "
-           "sin^2 of each fin's angle to the cross-flow, at the flight's roll angle. The three single fins sum "
-           "to 3/2 at any roll angle in both programs, and three fins on a tube get no fin-fin reduction "
-           "(eq. 3.54) in either. With the canard pair at its eq. 3.52 maximum (cross-flow normal to both "
-           "fins, sum 2 instead of the average 1) its CN_alpha doubles, 1.78 to 3.56 per rad in Loft's "
-           "`stability`, and Loft's CP moves from 1876 mm to 1781 mm, OpenRocket's 1780 mm: the 96 mm is "
-           "the roll angle of a two-fin set. Loft's flight and `stability` use the average for such sets; "
-           "eq. 3.52 with the flight's cross-flow direction is not yet in Loft (the held flights' CP "
-           "check leaves these two files out, their mass and CG are held).\n"
+        << "- **Liftoff CP** (the *Liftoff state* table): the normal force of a set of one or two fins "
+           "depends on the direction of the cross flow about the rocket's axis: techdoc eq. 3.52, the sum "
+           "of sin^2 of each fin's angle to it, which OpenRocket 24.12 evaluates fin by fin at the flight's "
+           "direction (a pod instance turning its fins with it); three or more evenly spaced fins sum to "
+           "N/2 at any direction. The comparison gives Loft's `stability` OpenRocket's direction at "
+           "liftoff: the rocket leaves the rail unrolled, so the cross flow lies along the wind, at the "
+           "rod direction minus the wind direction from the fins' zero (0 deg in every stored file). That "
+           "accounts for the HyperTEK designs (*Simulation extensions.ork*, *Simulation scripting.ork*: "
+           "the two-fin canard set at 90 deg sums to 2, not the average 1; CP 1876 mm with the average, "
+           "1781 mm at the direction, OpenRocket's 1780 mm) and for the pod designs (*Pods--airframes "
+           "and winglets.ork*: wings and horizontal stabiliser at 90 deg count double, the vertical "
+           "stabiliser and the cockpit at 0 deg not at all, the ventral fins at 150 deg half: CP -1.9 % "
+           "to +0.3 % of the length). *Pods--powered with recovery deployment.ork* also needed the "
+           "fin-fin interference of eq. 3.54 counted per tube, as OpenRocket's FinSetCalc counts the fin "
+           "sets of the fins' own parent: its strakes on one tube and main fins on the next touch at the "
+           "joint, and Loft had counted them as 10 parallel fins (0.75) instead of 5 (0.948) on each tube "
+           "(CP -3.7 % to +0.0 %). Loft's flight still takes the roll-angle average N/2 (eq. 3.53) for "
+           "sets of one or two fins.\n"
         << "- **Drift** (the *Landing point* table): both programs fly these files' average wind, constant "
            "with altitude (OpenRocket's \"Average\" model, techdoc 4.1.2), with 10 % turbulence. Every Loft "
            "flight draws the same turbulence (seed 1), every OpenRocket flight its own: the time average of "
