@@ -125,10 +125,13 @@ constexpr int kHeldCount = 57;
 
 // Flights Loft flies completely that are still not held, and why (shown in their table).
 const std::map<std::pair<QString, QString>, QString> kNotHeldWhy = {
-    // The ejection charge fires 0.5 s before apogee ("too short delay"): OpenRocket's optimum
-    // delay 4.84 s, Loft's 5.60 s (more than 5 % of the time to apogee).
+    // Everything else within the targets; the optimum ejection delay (burnout to the apogee the
+    // stack would coast to unseparated) is not: OpenRocket stored 4.84 s, Loft's is 5.60 s. The
+    // same stack on the same C6 motor gets 5.63 s and 5.70 s in OpenRocket's Simulations 4 and 5
+    // (Loft 5.60 s in all three: the delay does not depend on the charge); why this flight's,
+    // whose charge fires 0.5 s before apogee, is shorter is not explained.
     {{"Deployable payload.ork", "Simulation 3 - too short delay"},
-     "optimum ejection delay 5.60 s, OpenRocket's 4.84 s"},
+     "optimum ejection delay 5.60 s against OpenRocket's 4.84 s (its Simulations 4 and 5, same stack and motor: 5.63 and 5.70 s), not explained"},
 };
 
 struct Flight {

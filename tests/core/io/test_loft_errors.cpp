@@ -141,10 +141,10 @@ void TestLoftErrors::invalidValueNamesFileLineField_data()
     row("misplaced component",
         withParts("      <trapezoidfinset name=\"Loose fins\"/>\n"), "<trapezoidfinset",
         "S/trapezoidfinset", "a Trapezoidal fin set cannot be placed in a Stage");
-    row("fins in a nose cone",
+    row("launch lug on a nose cone",
         "<loft version=\"1\">\n<rocket>\n<stage>\n<nosecone name=\"Nose\">\n"
-        "<ellipticalfinset/>\n</nosecone>\n</stage>\n</rocket>\n</loft>\n",
-        "<ellipticalfinset", "Nose/ellipticalfinset", "cannot be placed in a Nose cone");
+        "<launchlug/>\n</nosecone>\n</stage>\n</rocket>\n</loft>\n",
+        "<launchlug", "Nose/launchlug", "cannot be placed in a Nose cone");
     row("component outside rocket", "<loft version=\"1\">\n  <stage/>\n</loft>\n", "<stage",
         "stage", "must be inside <rocket>");
     row("wall thicker than radius",
