@@ -172,6 +172,25 @@ private slots:
         LOFT_COMPARE_REL(finCna(8) / four, 0.810 * 8 / 4, 1e-12);
     }
 
+    // Eq. 3.54 counts the fins of the sets on the same body part whose root chords overlap
+    // (OpenRocket's FinSetCalc counts the sets of the fins' own parent): two 3-fin sets over the
+    // same stretch of one tube are 6 parallel fins, 0.913 each; on two different parts (a joint
+    // between tubes, chords touching there) each set is 3 fins, factor 1.
+    void finCountInterferencePerBodyPart()
+    {
+        RocketGeometry g = handRocket(3);
+        g.fins.push_back(g.fins[0]);
+        g.fins[1].name = "Other fins";
+        auto finCna = [&](std::uintptr_t mountA, std::uintptr_t mountB) {
+            g.fins[0].mountId = mountA;
+            g.fins[1].mountId = mountB;
+            return AeroModel(g).contributions(0, 0)[2].cnAlpha;
+        };
+        const double apart = finCna(1, 2), together = finCna(1, 1);
+        LOFT_COMPARE_REL(together / apart, 0.913, 1e-12);
+        LOFT_COMPARE_REL(finCna(0, 2) / apart, 0.913, 1e-12);  // a part not known counts with all
+    }
+
     // Body-fin interference K_T(B) = 1 + r/(s + r) (eq. 3.56).
     void bodyInterference()
     {
