@@ -81,7 +81,7 @@ private slots:
         QTest::addColumn<bool>("enabled");
         using T = ComponentType;
         QTest::newRow("fins on a body tube") << "Body tube" << int(T::TrapezoidalFinSet) << true;
-        QTest::newRow("fins on a nose cone") << "Nose cone" << int(T::TrapezoidalFinSet) << false;
+        QTest::newRow("fins on a nose cone") << "Nose cone" << int(T::TrapezoidalFinSet) << true;
         QTest::newRow("lug on a nose cone") << "Nose cone" << int(T::LaunchLug) << false;
         QTest::newRow("mass in a nose cone") << "Nose cone" << int(T::MassComponent) << true;
         // A body tube selected: a new body part goes behind it in the stage.
@@ -122,18 +122,18 @@ private slots:
         ComponentActions actions(&doc);
         Component& tube = *doc.rocket().child(0)->child(1);
         actions.setSelection(&tube);
-        QVERIFY(actions.addComponent(ComponentType::TrapezoidalFinSet));
-        QVERIFY(actions.addComponent(ComponentType::MassComponent));  // after the fins: [fins, mass]
+        QVERIFY(actions.addComponent(ComponentType::LaunchLug));
+        QVERIFY(actions.addComponent(ComponentType::MassComponent));  // after the lug: [lug, mass]
         const QModelIndex tubeIndex = model.indexOf(&tube);
         const QModelIndex noseIndex = model.indexOf(doc.rocket().child(0)->child(0));
-        const QModelIndex finIndex = model.index(0, 0, tubeIndex);
+        const QModelIndex lugIndex = model.index(0, 0, tubeIndex);
         const QModelIndex massIndex = model.index(1, 0, tubeIndex);
-        QCOMPARE(model.componentAt(finIndex)->type(), ComponentType::TrapezoidalFinSet);
+        QCOMPARE(model.componentAt(lugIndex)->type(), ComponentType::LaunchLug);
 
-        // Fins cannot go into a nose cone (nor, redirected, into the stage).
-        auto finDrag = dragOf(model, finIndex);
-        QVERIFY(!model.canDropMimeData(finDrag.get(), Qt::MoveAction, -1, 0, noseIndex));
-        QVERIFY(!model.dropMimeData(finDrag.get(), Qt::MoveAction, -1, 0, noseIndex));
+        // A launch lug cannot go onto a nose cone (nor, redirected, into the stage).
+        auto lugDrag = dragOf(model, lugIndex);
+        QVERIFY(!model.canDropMimeData(lugDrag.get(), Qt::MoveAction, -1, 0, noseIndex));
+        QVERIFY(!model.dropMimeData(lugDrag.get(), Qt::MoveAction, -1, 0, noseIndex));
         QCOMPARE(doc.undoStack()->count(), 2);
 
         // A mass component can: one undo step, and undo puts it back.
@@ -151,7 +151,7 @@ private slots:
         auto reorder = dragOf(model, model.index(1, 0, tubeIndex));
         QVERIFY(model.dropMimeData(reorder.get(), Qt::MoveAction, 0, 0, tubeIndex));
         QCOMPARE(tube.child(0)->type(), ComponentType::MassComponent);
-        QCOMPARE(tube.child(1)->type(), ComponentType::TrapezoidalFinSet);
+        QCOMPARE(tube.child(1)->type(), ComponentType::LaunchLug);
 
         // Dropping a part just behind itself is no move at all.
         auto noop = dragOf(model, model.index(0, 0, tubeIndex));
