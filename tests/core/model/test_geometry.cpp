@@ -261,6 +261,31 @@ private slots:
         QCOMPARE(g.fins.size(), size_t(1));
         LOFT_COMPARE_REL(g.length_m, 1.3, 1e-15);
     }
+
+    // Fins on a nose cone (as OpenRocket allows): bottom-aligned 0.1 m root on a 0.3 m cone of
+    // base radius 0.05 m, root leading edge at x = 0.2 m, where the cone's radius is
+    // 0.05 x 0.2 / 0.3 = 0.033333 m: the body radius of the fin-body interference (eq. 3.56).
+    // The fin set's rotation reaches the geometry.
+    void finsOnANoseCone()
+    {
+        Design d;
+        Component& stage = *d.rocket->child(0);
+        auto nose = std::make_unique<NoseCone>();
+        nose->setProperty(ShapedBody::ShapeP, static_cast<double>(NoseShape::Conical));
+        nose->setProperty(NoseCone::Length, 0.3);
+        nose->setProperty(NoseCone::BaseRadius, 0.05);
+        Component& cone = stage.addChild(std::move(nose));
+        auto fins = std::make_unique<TrapezoidalFinSet>();
+        fins->setProperty(TrapezoidalFinSet::RootChord, 0.1);
+        fins->setProperty(FinSet::Rotation, 0.5);
+        cone.addChild(std::move(fins));
+        const RocketGeometry g = buildGeometry(*d.rocket);
+        QCOMPARE(g.fins.size(), size_t(1));
+        LOFT_COMPARE_ABS(g.fins[0].xRootLeadingEdge_m, 0.2, 1e-12);
+        LOFT_COMPARE_ABS(g.fins[0].bodyRadius_m, 0.05 * 0.2 / 0.3, 1e-12);
+        LOFT_COMPARE_ABS(g.fins[0].rotation_rad, 0.5, 1e-15);
+        QVERIFY(g.fins[0].mountId != 0);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestGeometry)
