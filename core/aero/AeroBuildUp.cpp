@@ -90,25 +90,29 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
     };
     addFaces(g.body, 1);
 
-    // Fin sets; the fins of every set overlapping this one along the same body interfere (eq. 3.54).
+    // Fin sets; the fins of every set on the same body part whose root chord overlaps this one's
+    // interfere (eq. 3.54; OpenRocket's FinSetCalc counts the fin sets of the fins' parent only,
+    // so sets on two tubes that meet, their chords touching at the joint, do not).
     std::vector<double> finRoughness;  // of each entry of fins_
-    auto addFins = [&](const std::vector<FinGeometry>& fins, const std::string& suffix) {
+    auto addFins = [&](const std::vector<FinGeometry>& fins, const std::string& suffix, double rotation) {
         for (const FinGeometry& f : fins) {
             const double a0 = f.xRootLeadingEdge_m, a1 = a0 + f.planform.rootChord_m;
             int parallel = 0;
             for (const FinGeometry& o : fins) {
                 const double b0 = o.xRootLeadingEdge_m, b1 = b0 + o.planform.rootChord_m;
-                if (b0 < a1 - 1e-9 && b1 > a0 + 1e-9)
+                const bool sameMount = f.mountId == 0 || o.mountId == 0 || f.mountId == o.mountId;
+                if (sameMount && b0 < a1 - 1e-9 && b1 > a0 + 1e-9)
                     parallel += o.count;
             }
             FinGeometry named = f;
             named.name += suffix;
+            named.rotation_rad += rotation;  // a pod instance turns its fins with it
             finRoughness.push_back(f.roughness_m);
             finDragOverridden_.push_back(f.dragOverridden);
             fins_.emplace_back(named, aRef_, dRef_, std::max(parallel, f.count));
         }
     };
-    addFins(g.fins, "");
+    addFins(g.fins, "", 0.0);
     const size_t ownBodies = bodies_.size();
     for (const Protuberance& p : g.protuberances)
         if (!p.dragOverridden)
@@ -139,7 +143,7 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
                 addBody(s, s.name + suffix);
                 podForm.push_back(f > 0 ? 1.0 + 1.0 / (2.0 * f) : 1.0);
             }
-            addFins(p.fins, suffix);
+            addFins(p.fins, suffix, p.instanceAngle_rad(i - 1));
             for (const Protuberance& pr : p.protuberances)
                 if (!pr.dragOverridden)
                     lugs_.push_back(pr);
@@ -187,7 +191,7 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
     }
 }
 
-std::vector<ComponentAero> AeroBuildUp::contributions(double mach, double alpha) const
+std::vector<ComponentAero> AeroBuildUp::contributions(double mach, double alpha, double crossFlow) const
 {
     if (!std::isfinite(mach) || mach < 0)
         mach = 0;
@@ -208,9 +212,10 @@ std::vector<ComponentAero> AeroBuildUp::contributions(double mach, double alpha)
         out.push_back(std::move(c));
     }
     for (const auto& f : fins_) {
-        ComponentAero c{f.name(), f.cnAlpha(mach, 0.0), f.cp_m(mach)};
+        const double roll = f.rollFactor(crossFlow);
+        ComponentAero c{f.name(), roll * f.cnAlpha(mach, 0.0), f.cp_m(mach)};
         if (!atZero)
-            c.cnAlpha = f.cn(mach, alpha) / alpha;
+            c.cnAlpha = roll * f.cn(mach, alpha) / alpha;
         out.push_back(std::move(c));
     }
     for (const auto& t : tubeFins_) {

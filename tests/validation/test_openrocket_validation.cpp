@@ -94,6 +94,7 @@ const std::set<std::pair<QString, QString>> kHeld = {
     {"asimple.ork", "Simulation 3 - too short delay"},
     {"asimple.ork", "Simulation 4"},
     {"asimple.ork", "Simulation 5"},
+    {"Deployable payload.ork", "Simulation 1"},  // since the part's apogee counts its climb in the stack
     {"Deployable payload.ork", "Simulation 2"},
     {"Deployable payload.ork", "Simulation 4"},
     {"Deployable payload.ork", "Simulation 5"},
@@ -108,17 +109,29 @@ const std::set<std::pair<QString, QString>> kHeld = {
     {"Parallel booster staging.ork", "Simulation 1"},
     {"Parallel booster staging.ork", "Simulation 2"},
     {"Tube fin rocket.ork", "Simulation 1"},  // since tube fin sets are modelled (issue 11)
+    // Since fin sets of one or two fins give eq. 3.52 at the cross-flow direction in `stability`
+    // and fins on a nose cone have aerodynamics (issue 11).
+    {"Pods--airframes and winglets.ork", "Simulation 1"},
+    {"Pods--airframes and winglets.ork", "Simulation 2"},
+    {"Pods--airframes and winglets.ork", "Simulation 3"},
+    {"Pods--airframes and winglets.ork", "Simulation 4"},
+    {"Pods--airframes and winglets.ork", "Simulation 5"},
+    // Since fin-fin interference counts the sets on the same tube only (eq. 3.54).
+    {"Pods--powered with recovery deployment.ork", "Sustainer Only [Turn Off Booster]"},
+    {"Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]"},
+    {"Pods--powered with recovery deployment.ork", "Powered Pods with Recovery Devices"},  // no longer tumbles
 };
-constexpr int kHeldCount = 48;
+constexpr int kHeldCount = 57;
 
 // Flights Loft flies completely that are still not held, and why (shown in their table).
 const std::map<std::pair<QString, QString>, QString> kNotHeldWhy = {
-    // Apogee within the targets since pod sets fly (-1.4 %, -0.6 %), but the liftoff CP lies
-    // 30 mm (4 % of the length) ahead of OpenRocket's, not yet explained: not held until it is.
-    {{"Pods--powered with recovery deployment.ork", "Sustainer Only [Turn Off Booster]"},
-     "liftoff CP 30 mm ahead of OpenRocket's (pod sets), not yet explained"},
-    {{"Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]"},
-     "liftoff CP 29 mm ahead of OpenRocket's (pod sets), not yet explained"},
+    // Everything else within the targets; the optimum ejection delay (burnout to the apogee the
+    // stack would coast to unseparated) is not: OpenRocket stored 4.84 s, Loft's is 5.60 s. The
+    // same stack on the same C6 motor gets 5.63 s and 5.70 s in OpenRocket's Simulations 4 and 5
+    // (Loft 5.60 s in all three: the delay does not depend on the charge); why this flight's,
+    // whose charge fires 0.5 s before apogee, is shorter is not explained.
+    {{"Deployable payload.ork", "Simulation 3 - too short delay"},
+     "optimum ejection delay 5.60 s against OpenRocket's 4.84 s (its Simulations 4 and 5, same stack and motor: 5.63 and 5.70 s), not explained"},
 };
 
 struct Flight {
@@ -227,6 +240,18 @@ void compareDrag(const OrkFlight& f, const FlightSetup& setup, Flight& out)
 constexpr double kLiftoffMassTol = 0.015, kLiftoffLengthTol = 0.005;  // of the mass; of the length
 constexpr double kLiftoffAlpha_rad = 5.0 * M_PI / 180.0;
 
+// The direction of the cross flow about the rocket's axis at liftoff, in OpenRocket's body frame
+// (its FlightConditions theta = atan2(v_y, v_x) of the airspeed in the rocket's frame, the angle
+// its fin instances' x rotation is measured from; AbstractSimulationStepper): the rocket leaves
+// the rail unrolled, its body x and y turned from east and north by 90 deg - rod direction, and
+// the lateral airspeed is the wind's, along its direction. So theta = rod direction - wind
+// direction (both clockwise from north; modulo pi, which sin^2 does not see). Only sets of one
+// or two fins depend on it (FinAero::rollFactor).
+double liftoffCrossFlowAngle(const LaunchConditions& c)
+{
+    return c.get(LaunchConditions::RailAzimuth) - c.get(LaunchConditions::WindFrom);
+}
+
 // OpenRocket's stored liftoff state against Loft's `stability` (computeStability with every
 // motor loaded, as loft-cli stability) at the Mach and angle of attack of OpenRocket's first data
 // point with an angle of attack under 5 deg (before it the rocket sits on the pad in the wind,
@@ -250,7 +275,8 @@ void compareLiftoff(const OrkFlight& f, const FlightSetup& setup, Flight& out)
     }
     const MassProperties motors = setup.loadedMotorMass();
     const StabilityReport r = computeStability(*f.design.rocket, &motors, std::isfinite(l.mach) ? l.mach : 0.0,
-                                               std::isfinite(l.alpha_deg) ? l.alpha_deg * M_PI / 180.0 : 0.0);
+                                               std::isfinite(l.alpha_deg) ? l.alpha_deg * M_PI / 180.0 : 0.0,
+                                               liftoffCrossFlowAngle(f.design.conditions));
     l.mass = r.mass_kg;
     l.cg = r.cg_m;
     l.cp = std::isfinite(l.orCp) ? r.cp_m : NAN;
@@ -263,20 +289,6 @@ bool liftoffMet(const Flight::Liftoff& l)
 {
     return std::abs(rel(l.mass, l.orMass)) <= kLiftoffMassTol && std::abs(l.cg - l.orCg) <= kLiftoffLengthTol * l.length
            && std::abs(l.cp - l.orCp) <= kLiftoffLengthTol * l.length;
-}
-
-// Held flights whose liftoff CP differs for a known reason (docs/validation.md, "Where Loft
-// differs"): the HyperTEK designs' two-fin canard set, whose normal force Loft averages over the
-// roll angle (N/2, techdoc eq. 3.53) where OpenRocket evaluates eq. 3.52 at the flight's roll
-// angle. Their mass and CG are still held.
-const std::set<QString> kLiftoffCpExplained = {"Simulation extensions.ork", "Simulation scripting.ork"};
-
-bool liftoffHeldMet(const Flight& f)
-{
-    Flight::Liftoff l = f.liftoff;
-    if (kLiftoffCpExplained.count(f.file))
-        l.cp = l.orCp;
-    return liftoffMet(l);
 }
 
 // OpenRocket's landing point: the last stored point of the main branch's series.
@@ -363,9 +375,21 @@ Flight fly(const QString& path, const QMap<QString, QString>& row)
             out.east = r.landingEast_m;
             out.north = r.landingNorth_m;
             landingInMeanWind(f, out, w);
+            // OpenRocket's data branch of a separated part starts at launch (the stack's data up
+            // to the separation is copied into it), so its highest altitude is the stack's apogee
+            // when the part separates after that apogee (Deployable payload, Simulation 1: the
+            // booster at the ejection 0.9 s after apogee). The same for Loft's part: the higher
+            // of its own apogee and, if it separated after the stack's apogee, that one.
+            std::vector<double> separations;
+            for (const FlightEvent& e : r.events)
+                if (e.type == "separation")
+                    separations.push_back(e.time_s);
             const size_t n = r.branches.size();
             for (size_t i = 0; i < n; ++i) {
-                Flight::Branch b{QString::fromStdString(r.branches[i].branchName), NAN, r.branches[i].apogee_m};
+                double top = r.branches[i].apogee_m;
+                if (i < separations.size() && separations[i] >= r.timeToApogee_s)
+                    top = std::max(top, r.apogee_m);
+                Flight::Branch b{QString::fromStdString(r.branches[i].branchName), NAN, top};
                 if (s.branchApogees_m.size() == n + 1)
                     b.orApogee = s.branchApogees_m[n - i];
                 out.branches.push_back(b);
@@ -410,7 +434,7 @@ QString liftoffRow(const std::vector<Flight>& flights, QStringList& failures)
             worst = d;
             worstName = f.file + " / " + f.sim;
         }
-        if (f.gated && !liftoffHeldMet(f))
+        if (f.gated && !liftoffMet(l))
             failures << QString("%1 / %2: liftoff state mass %3 (%4 kg), CG %5 m (%6 m), CP %7 m (%8 m)")
                             .arg(f.file, f.sim, num(l.mass, 3), num(l.orMass, 3), num(l.cg, 3), num(l.orCg, 3),
                                  num(l.cp, 3), num(l.orCp, 3));
@@ -697,8 +721,8 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
     out << "## Flights Loft models completely\n\n";
     table(true);
     out << "## Other stored simulations\n\n"
-        << "Flown as far as Loft can (fins on a nose cone or transition are carried as mass without "
-           "aerodynamics, motors Loft cannot light are not fired; simulation extensions do not run).\n\n";
+        << "Flown as far as Loft can (motors Loft cannot light are not fired; simulation extensions "
+           "do not run).\n\n";
     table(false);
 
     // Separated branches: target 10 % of the apogee of the stored branch's series.
@@ -807,19 +831,24 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
            "the wind included; the values OpenRocket stored are close to the vertical descent rate "
            "in some files (OpenRocket 22, *01.One-stage.ork*) and to the speed over ground in "
            "others, so this column is compared loosely.\n"
-        << "- **Liftoff CP** (the *Liftoff state* table): pods, booster sets and tube fins are carried as "
-           "mass without aerodynamics, so those designs' CP misses. The HyperTEK designs (*Simulation "
-           "extensions.ork*, *Simulation scripting.ork*) hold a two-fin canard set (CONTROL) and three "
-           "single-fin sets 120 deg apart on one tube. For one or two fins Loft takes the roll-angle average, "
-           "N/2 times a single fin's CN_alpha (techdoc eq. 3.53); OpenRocket evaluates eq. 3.52, the sum of "
-           "sin^2 of each fin's angle to the cross-flow, at the flight's roll angle. The three single fins sum "
-           "to 3/2 at any roll angle in both programs, and three fins on a tube get no fin-fin reduction "
-           "(eq. 3.54) in either. With the canard pair at its eq. 3.52 maximum (cross-flow normal to both "
-           "fins, sum 2 instead of the average 1) its CN_alpha doubles, 1.78 to 3.56 per rad in Loft's "
-           "`stability`, and Loft's CP moves from 1876 mm to 1781 mm, OpenRocket's 1780 mm: the 96 mm is "
-           "the roll angle of a two-fin set. Loft's flight and `stability` use the average for such sets; "
-           "eq. 3.52 with the flight's cross-flow direction is not yet in Loft (the held flights' CP "
-           "check leaves these two files out, their mass and CG are held).\n"
+        << "- **Liftoff CP** (the *Liftoff state* table): the normal force of a set of one or two fins "
+           "depends on the direction of the cross flow about the rocket's axis: techdoc eq. 3.52, the sum "
+           "of sin^2 of each fin's angle to it, which OpenRocket 24.12 evaluates fin by fin at the flight's "
+           "direction (a pod instance turning its fins with it); three or more evenly spaced fins sum to "
+           "N/2 at any direction. The comparison gives Loft's `stability` OpenRocket's direction at "
+           "liftoff: the rocket leaves the rail unrolled, so the cross flow lies along the wind, at the "
+           "rod direction minus the wind direction from the fins' zero (0 deg in every stored file). That "
+           "accounts for the HyperTEK designs (*Simulation extensions.ork*, *Simulation scripting.ork*: "
+           "the two-fin canard set at 90 deg sums to 2, not the average 1; CP 1876 mm with the average, "
+           "1781 mm at the direction, OpenRocket's 1780 mm) and for the pod designs (*Pods--airframes "
+           "and winglets.ork*: wings and horizontal stabiliser at 90 deg count double, the vertical "
+           "stabiliser and the cockpit at 0 deg not at all, the ventral fins at 150 deg half: CP -1.9 % "
+           "to +0.3 % of the length). *Pods--powered with recovery deployment.ork* also needed the "
+           "fin-fin interference of eq. 3.54 counted per tube, as OpenRocket's FinSetCalc counts the fin "
+           "sets of the fins' own parent: its strakes on one tube and main fins on the next touch at the "
+           "joint, and Loft had counted them as 10 parallel fins (0.75) instead of 5 (0.948) on each tube "
+           "(CP -3.7 % to +0.0 %). Loft's flight still takes the roll-angle average N/2 (eq. 3.53) for "
+           "sets of one or two fins.\n"
         << "- **Drift** (the *Landing point* table): both programs fly these files' average wind, constant "
            "with altitude (OpenRocket's \"Average\" model, techdoc 4.1.2), with 10 % turbulence. Every Loft "
            "flight draws the same turbulence (seed 1), every OpenRocket flight its own: the time average of "
