@@ -37,7 +37,7 @@ void scaleMotor(Motor& motor, double scale)
 // The bodies of one flight fly in the same air: each gets the conditions without turbulence and
 // then the wind of the first body, whose turbulence series (the costly part: WindModel shares
 // it) it would otherwise generate again, sample for sample the same. The staging plan's times
-// stay the nominal's: a burn-time draw moves a burnout, not the separation planned from it.
+// are those `s` was built with: a drawn burn-time scale must already be in them (setupForDraw).
 void applyDraw(FlightSetup& s, const SetupDispersion& f, const ResolvedDesign& resolved,
                const LaunchConditions* conditions, double turbulenceDuration_s, const WindModel* sharedWind)
 {
@@ -80,11 +80,27 @@ void applyDraw(FlightSetup& s, const SetupDispersion& f, const ResolvedDesign& r
 
 } // namespace
 
+// Whether the flight's timing follows from its motors' burn times: a motor lit after launch (at
+// an event of the stage below) or a separation (planned from a burnout or an ejection).
+bool timedByBurnTimes(const FlightSetup& s)
+{
+    if (s.nextSeparation)
+        return true;
+    for (const MountedMotor& m : s.motors)
+        if (m.ignition_s != 0)
+            return true;
+    return false;
+}
+
 FlightSetup setupForDraw(const ResolvedDesign& nominal, const FlightSetup& nominalSetup, const DispersionPlan& plan,
                          const std::vector<double>& values, bool allowReuse, double turbulenceDuration_s)
 {
-    const SetupDispersion factors = plan.setupDispersion(values);
-    if (allowReuse && !plan.changesRocketOrOptions()) {
+    SetupDispersion factors = plan.setupDispersion(values);
+    // A drawn burn time moves every burnout, so every ignition and separation planned from one
+    // ("at burnout + delay"): such a flight is planned again (full path), the nominal's plan
+    // cannot be reused.
+    const bool replan = factors.burnTimeScale != 1 && timedByBurnTimes(nominalSetup);
+    if (allowReuse && !plan.changesRocketOrOptions() && !replan) {
         FlightSetup s = nominalSetup;
         LaunchConditions c = nominal.design.conditions;
         plan.applyToConditions(c, values);
@@ -99,7 +115,11 @@ FlightSetup setupForDraw(const ResolvedDesign& nominal, const FlightSetup& nomin
     const LaunchConditions c = d.conditions;
     d.conditions.props.set(LaunchConditions::Turbulence, 0);
     const ResolvedDesign drawn = nominal.withDesign(std::move(d));
-    FlightSetup s = makeFlightSetup(drawn);
+    // The burn-time scale goes into the staging plan (makeFlightSetup plans with it), once.
+    FlightPerturbation timing;
+    timing.burnTimeScale = factors.burnTimeScale;
+    FlightSetup s = makeFlightSetup(drawn, timing);
+    factors.burnTimeScale = 1;
     applyDraw(s, factors, drawn, &c, turbulenceDuration_s, nullptr);
     return s;
 }

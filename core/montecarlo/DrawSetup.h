@@ -6,7 +6,10 @@
 // once by resolveDesign, no file is opened per draw), so a drawn fin span changes aerodynamics
 // and mass exactly as an edited one would.
 // Reuse path, taken when the plan changes only launch conditions and setup factors
-// (!plan.changesRocketOrOptions()) and allowReuse: the nominal setup is copied, sharing its
+// (!plan.changesRocketOrOptions()), allowReuse, and the draw does not move the flight's timing
+// (a drawn burn-time scale on a flight with a separation or a motor lit after launch: its
+// staging plan, "at burnout + delay", is made again with the drawn burn times on the full
+// path; a thrust scale changes no burnout): the nominal setup is copied, sharing its
 // aerodynamic model (immutable, a few ms to build), and only the fields makeFlightSetup derives
 // from the launch conditions are rebuilt (site, atmosphere, wind and turbulence, rail), the same
 // way. Both paths give the same setup for the same draw (a test flies both and compares).

@@ -142,6 +142,51 @@ private slots:
         }
     }
 
+    // A drawn burn time moves what is planned from the burnout: the booster separates 0.5 s
+    // after its burnout and the sustainer lights 1 s after it (the design's rules), so with the
+    // burn time scaled by k both events come at k tb + 0.5 s and k tb + 1 s, tb the K550W's
+    // nominal burn time; on the reuse path (nothing but setup factors drawn) as on the full one.
+    void drawnBurnTimeMovesSeparationAndIgnition()
+    {
+        Design d = twoStage();
+        removeAllSigmas(d);
+        d.dispersion.props.set(DispersionSettings::Enabled, 1);
+        for (int p = DispersionSettings::ThrustScaleRel; p < DispersionSettings::Count; ++p)
+            d.dispersion.props.set(p, 0);
+        d.dispersion.props.set(DispersionSettings::BurnTimeScaleRel, 0.1);
+        const ResolvedDesign rd = resolveDesign(d);
+        const FlightSetup nominal = makeFlightSetup(rd);
+        const DispersionPlan plan(d);
+        QCOMPARE(plan.inputs().size(), size_t(1));
+        QCOMPARE(plan.inputs()[0].key, std::string("burn_time_scale"));
+        QVERIFY(!plan.changesRocketOrOptions());
+        const double tb = rd.refs->motor->burnTime_s();
+        bool longer = false, shorter = false;
+        for (long i = 0; i < 6; ++i) {
+            const std::vector<double> v = plan.draw(7, i);
+            const double k = v[0];
+            longer = longer || k > 1.02;
+            shorter = shorter || k < 0.98;
+            for (bool reuse : {true, false}) {
+                const FlightResult f = simulateFlight(setupForDraw(rd, nominal, plan, v, reuse));
+                QVERIFY2(f.ok(), f.failureMessage.c_str());
+                const FlightEvent* sep = nullptr;
+                const FlightEvent* ignition = nullptr;
+                for (const FlightEvent& e : f.events) {
+                    if (e.type == "separation" && !sep)
+                        sep = &e;
+                    if (e.type == "ignition" && e.name == "Sustainer")
+                        ignition = &e;
+                }
+                QVERIFY(sep && ignition);
+                QVERIFY2(std::abs(sep->time_s - (k * tb + 0.5)) < 1e-9,
+                         qPrintable(QString("k %1: separation at %2 s, burnout %3 s").arg(k).arg(sep->time_s).arg(k * tb)));
+                QVERIFY(std::abs(ignition->time_s - (k * tb + 1.0)) < 1e-9);
+            }
+        }
+        QVERIFY(longer && shorter);  // the draws cover both directions
+    }
+
     // With nothing dispersed every run is the nominal flight: the booster lands on one point.
     // A sigma on its separation delay alone spreads its landings, and the spread follows the
     // drawn delay; a sigma on the sustainer's ignition delay alone moves the sustainer.
