@@ -113,16 +113,22 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
     for (const Protuberance& p : g.protuberances)
         if (!p.dragOverridden)
             lugs_.push_back(p);
-    for (const TubeFinGeometry& t : g.tubeFins) {
-        tubeFins_.emplace_back(t, aRef_);
-        bodyCnAlpha_ += tubeFins_.back().cnAlpha();
-        bodyMoment_ += tubeFins_.back().cnAlpha() * tubeFins_.back().cp_m();
-    }
+    auto addTubeFins = [&](const std::vector<TubeFinGeometry>& sets, const std::string& suffix) {
+        for (const TubeFinGeometry& t : sets) {
+            TubeFinGeometry named = t;
+            named.name += suffix;
+            tubeFins_.emplace_back(named, aRef_);
+            bodyCnAlpha_ += tubeFins_.back().cnAlpha();
+            bodyMoment_ += tubeFins_.back().cnAlpha() * tubeFins_.back().cp_m();
+        }
+    };
+    addTubeFins(g.tubeFins, "");
 
     // Pod and booster sets (staging-notes.md, "Aerodynamics of assemblies"): every instance's
     // nose, body and fins give their own normal force at their own axial position, referenced
     // to the rocket's A_ref; each is a body segment or fin set of its own here, so the sums,
-    // the component list, pressure and friction drag count it once per instance. The faces of
+    // the component list, pressure and friction drag count it once per instance (its tube fins
+    // too: a tube fin set of its own per instance, against the instance's tube). The faces of
     // an instance's body (a blunt front, steps) and its base add to the rocket's.
     std::vector<double> podForm;  // friction form factor of each pod body segment
     for (const PodGeometry& p : g.pods) {
@@ -140,6 +146,7 @@ AeroBuildUp::AeroBuildUp(const RocketGeometry& g)
                 podForm.push_back(f > 0 ? 1.0 + 1.0 / (2.0 * f) : 1.0);
             }
             addFins(p.fins, suffix);
+            addTubeFins(p.tubeFins, suffix);
             for (const Protuberance& pr : p.protuberances)
                 if (!pr.dragOverridden)
                     lugs_.push_back(pr);

@@ -73,11 +73,9 @@ void collectParts(const Component& root, BodyParts out, std::vector<PodGeometry>
             p.instances = instances * std::max(1, set.instanceCount());
             p.radialDistance_m = set.radialDistance_m();
             double podGuide = -1;
-            // Tube fins on a pod are not modelled (PodGeometry has none): they are dropped here.
-            std::vector<TubeFinGeometry> podTubeFins;
             const size_t at = pods.size();
             pods.emplace_back();
-            collectParts(c, {p.body, p.fins, p.protuberances, podTubeFins, podGuide, out.cdOverride}, pods,
+            collectParts(c, {p.body, p.fins, p.protuberances, p.tubeFins, podGuide, out.cdOverride}, pods,
                          p.instances);
             std::sort(p.body.begin(), p.body.end(), bodyBefore);
             pods[at] = std::move(p);

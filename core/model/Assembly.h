@@ -70,13 +70,14 @@ struct TubeFinGeometry {       // a TubeFinSet, flattened
 // One pod or booster set as the parts of one of its instances (positions from the rocket's nose
 // tip; each instance's own axis, `radialDistance_m` off the rocket's) and how many instances it
 // has (a set inside a set's instance multiplies). Aerodynamics counts every instance's nose,
-// body and fins (AeroBuildUp).
+// body, fins and tube fins (AeroBuildUp).
 struct PodGeometry {
     std::string name;
     int instances = 1;
     double radialDistance_m = 0;
     std::vector<BodySegment> body;  // fore to aft; empty for a set of fins on a phantom tube
     std::vector<FinGeometry> fins;
+    std::vector<TubeFinGeometry> tubeFins;  // on the instance's own tubes (bodyRadius_m: theirs)
     std::vector<Protuberance> protuberances;
 };
 

@@ -102,6 +102,32 @@ private slots:
         QVERIFY(with.frictionGroups().size() >= 1);
     }
 
+    // On a pod set of 3 instances (each a tube of radius kR carrying the six tubes above), on a
+    // body of radius 2 kR: every instance's set lifts as one set alone, referred to the rocket's
+    // A_ref = pi (2 kR)^2, four times the single set's: 3 x 37.847 / 4 = 28.38525 per rad, at
+    // each set's quarter chord; the bore flow and wall ends count three times too.
+    void onEveryPodInstance()
+    {
+        RocketGeometry g = assemble({noseSegment(NoseShape::Ogive, 1, 0.12, 2 * kR), tubeSegment(0.12, 0.6, 2 * kR)});
+        PodGeometry p;
+        p.name = "Pods";
+        p.instances = 3;
+        p.radialDistance_m = 3 * kR;
+        p.body = {tubeSegment(0.3, 0.3, kR)};
+        g.pods.push_back(p);
+        const AeroBuildUp bare(g);
+        g.pods[0].tubeFins.push_back(tubes(0.6 - kChord));
+        const AeroBuildUp with(g);
+        LOFT_COMPARE_REL(with.bodyCnAlpha() - bare.bodyCnAlpha(), 3 * 37.847 / 4, 1e-4);
+        LOFT_COMPARE_REL(with.bodyCnAlphaMoment() - bare.bodyCnAlphaMoment(),
+                         3 * 37.847 / 4 * (0.6 - kChord + 0.25 * kChord), 1e-4);
+        QCOMPARE(with.tubeFins().size(), size_t(3));
+        QCOMPARE(with.tubeFins()[1].name(), std::string("Tube fins (Pods 2)"));
+        const TubeFinAero one(tubes(0.6 - kChord), M_PI * 4 * kR * kR);
+        LOFT_COMPARE_REL(with.pressureDrag(0.3) - bare.pressureDrag(0.3), 3 * one.pressureDrag(0.3), 1e-9);
+        LOFT_COMPARE_REL(with.tubeDuctDrag(1e6), 3 * one.ductDrag(1e6), 1e-9);
+    }
+
     // Zero count, length or radius: no force and no drag, nothing NaN.
     void degenerateSets()
     {

@@ -8,6 +8,7 @@
 #include "model/NoseCone.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
+#include "model/TubeFinSet.h"
 #include "util/InputError.h"
 
 #include <QtTest>
@@ -152,6 +153,31 @@ private slots:
         QCOMPARE(instanceMultiplier(*b.child(0)->child(0)), 2);
         QCOMPARE(enclosingBoosterSet(*b.child(0)->child(0)), &b);
         QCOMPARE(enclosingBoosterSet(main), nullptr);
+    }
+
+    // A tube fin set on a pod's tube is part of each instance: flattened with the pod (against
+    // the pod's tube, not the main body), and weighing 3 instances x 4 tubes x rho pi
+    // (r_o^2 - r_i^2) L = 12 x 1000 pi (1e-4 - 0.81e-4) 0.1 kg.
+    void tubeFinsOnPodsCountPerInstance()
+    {
+        Design d;
+        PodSet& pods = podRocket(d, 3);
+        const MassProperties without = dryMass(*d.rocket);
+        auto& t = static_cast<TubeFinSet&>(pods.child(0)->addChild(std::make_unique<TubeFinSet>()));
+        t.setProperty(TubeFinSet::TubeCount, 4);
+        t.setProperty(TubeFinSet::OuterRadius, 0.01);
+        t.setProperty(TubeFinSet::Thickness, 0.001);
+        t.setProperty(TubeFinSet::Length, 0.1);
+        t.setProperty(Component::DensityP, 1000);
+        LOFT_COMPARE_REL(dryMass(*d.rocket).mass_kg - without.mass_kg, 12 * 1000 * M_PI * (1e-4 - 0.81e-4) * 0.1, 1e-9);
+        const RocketGeometry g = buildGeometry(*d.rocket);
+        QVERIFY(g.tubeFins.empty());
+        QCOMPARE(g.pods.size(), size_t(1));
+        QCOMPARE(g.pods[0].tubeFins.size(), size_t(1));
+        const TubeFinGeometry& f = g.pods[0].tubeFins[0];
+        QCOMPARE(f.count, 4);
+        LOFT_COMPARE_REL(f.bodyRadius_m, 0.02, 1e-12);
+        LOFT_COMPARE_ABS(f.x_m, 0.2 + 0.3 - 0.1, 1e-12);  // at the aft end of the pod's tube
     }
 };
 
