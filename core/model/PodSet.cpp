@@ -110,18 +110,15 @@ BoosterSet* enclosingBoosterSet(Component& c)
     return const_cast<BoosterSet*>(enclosingBoosterSet(static_cast<const Component&>(c)));
 }
 
-const BoosterSet* separatingBoosterSet(const Component& rocket)
+std::vector<const BoosterSet*> separatingBoosterSets(const Component& rocket)
 {
-    const Component* aft = nullptr;
-    for (const auto& c : rocket.children())
-        if (c->type() == ComponentType::Stage)
-            aft = c.get();
-    const BoosterSet* found = nullptr;
-    if (aft)
-        visitOwnParts(*aft, [&](const Component& c) {
-            if (!found && c.type() == ComponentType::BoosterSet)
-                found = static_cast<const BoosterSet*>(&c);
-        });
+    std::vector<const BoosterSet*> found;
+    for (const auto& stage : rocket.children())
+        if (stage->type() == ComponentType::Stage)
+            visitOwnParts(*stage, [&](const Component& c) {
+                if (c.type() == ComponentType::BoosterSet)
+                    found.push_back(static_cast<const BoosterSet*>(&c));
+            });
     return found;
 }
 

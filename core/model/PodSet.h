@@ -18,6 +18,7 @@
 #include "model/Component.h"
 
 #include <memory>
+#include <vector>
 
 namespace loft {
 
@@ -67,10 +68,11 @@ int instanceMultiplier(const Component& c);
 // The booster set `c` belongs to (itself, or the innermost around it); null outside any.
 const BoosterSet* enclosingBoosterSet(const Component& c);
 BoosterSet* enclosingBoosterSet(Component& c);
-// The booster set a flight separates from the rocket (sim/FlightSetup.cpp): the first one among
-// the own parts (visitOwnParts) of the rocket's aft-most stage; null if there is none. Any other
-// booster set flies attached for the whole flight.
-const BoosterSet* separatingBoosterSet(const Component& rocket);
+// The booster sets a flight separates from the rocket (sim/FlightSetup.cpp), each by its own
+// rule from the stage that holds it: every one among the own parts (visitOwnParts) of each of
+// the rocket's stages, stages fore to aft, each stage's in visiting order. A booster set inside
+// a pod or booster set is not among them: it flies attached to its set for the whole flight.
+std::vector<const BoosterSet*> separatingBoosterSets(const Component& rocket);
 // True for a pod set or a booster set.
 bool isInstanceSet(ComponentType t);
 // Visits `root` and its descendants (parents before children), and each pod or booster set below

@@ -323,11 +323,12 @@ OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, 
     f.design.sourcePath = path;
     f.activeStages = static_cast<int>(rocket.activeStageNumbers.size());
     f.notModelled = rocket.notModelled;
-    const BoosterSet* separating = separatingBoosterSet(*f.design.rocket);
+    const std::vector<const BoosterSet*> separating = separatingBoosterSets(*f.design.rocket);
     f.design.rocket->visit([&](const Component& c) {
-        if (c.type() == ComponentType::BoosterSet && &c != separating) {
-            f.notModelled.push_back("booster set '" + c.name() + "' is flown attached (only one booster set, in the aft-most stage, separates)");
-            ctx.warn({}, c.name(), "this booster set does not separate in Loft's flight: only the first booster set of the aft-most stage does");
+        if (c.type() == ComponentType::BoosterSet
+            && std::find(separating.begin(), separating.end(), &c) == separating.end()) {
+            f.notModelled.push_back("booster set '" + c.name() + "' is flown attached (a booster set inside a pod or booster set does not separate)");
+            ctx.warn({}, c.name(), "this booster set does not separate in Loft's flight: it sits inside a pod or booster set");
         }
     });
     if (sim) {

@@ -155,44 +155,62 @@ std::vector<const Stage*> stagesOf(const Rocket& rocket)
 }
 
 // What every body of one flight shares: the design, its references, the perturbation, the
-// stages' motors and their plan. A booster set that separates (separatingBoosterSet) is one
-// more "stage" after the aft-most, index stageCount: lit at launch, separating from the stage it
-// is attached to by its own rule; its body is one of its instances (N identical instances fly as
+// stages' motors and their plan. Each separating booster set (separatingBoosterSets) is one more
+// "stage" after the aft-most, index stageCount + b: lit at launch, separating from the stage
+// that holds it by its own rule; its body is one of its instances (N identical instances fly as
 // one of them: mass and forces scale alike, each has its own recovery devices).
 struct StagedDesign {
     const ResolvedDesign& resolved;
     const FlightPerturbation& perturbation;
     Warnings* warnings;
-    std::vector<const Motor*> motors;      // per stage (and the booster set), null: none
-    std::vector<StageRules> rules;
-    std::vector<StageTimes> times;
+    std::vector<const Motor*> motors;      // per stage, then per booster set; null: none
+    std::vector<StageRules> rules;         // the stages' (planStaging's input)
+    std::vector<StageTimes> times;         // per stage, then per booster set
     size_t stageCount = 0;                 // the rocket's stages
-    const BoosterSet* booster = nullptr;   // the separating booster set, or null
-    std::vector<int> boosterPath;          // its index path from the rocket
+    struct Booster {
+        const BoosterSet* set;
+        size_t stage;                      // the stage that holds it
+    };
+    std::vector<Booster> boosters;
 };
 
-// The body stages first..last fly as: the rocket's stages first..last (model's rocketOfStages),
-// with the separating booster set only when `last` includes it, and for the booster set alone
-// one of its instances as a stage of its own.
-std::unique_ptr<Rocket> bodyOfStages(const StagedDesign& sd, const Rocket& rocket, size_t first, size_t last)
+// One body a flight flies: the rocket's stages first..last with those of their booster sets
+// that are still attached (attached[b], for the sets of those stages), or one booster set's
+// instance alone (boosterOnly >= 0).
+struct BodySpec {
+    size_t first = 0, last = 0;
+    std::vector<bool> attached;
+    int boosterOnly = -1;
+};
+
+// The body of `spec` (model's rocketOfStages, without the booster sets that have left), and in
+// `sets` the attached booster sets in it with their index in sd.boosters.
+std::unique_ptr<Rocket> bodyOf(const StagedDesign& sd, const Rocket& rocket, const BodySpec& spec,
+                               std::vector<std::pair<size_t, const Component*>>* sets)
 {
-    if (sd.booster && first == sd.stageCount) {
+    if (spec.boosterOnly >= 0) {
+        const BoosterSet& set = *sd.boosters[static_cast<size_t>(spec.boosterOnly)].set;
         auto r = std::make_unique<Rocket>();
         auto stage = std::make_unique<Stage>();
-        stage->setName(sd.booster->name());
-        for (const auto& c : sd.booster->children())
+        stage->setName(set.name());
+        for (const auto& c : set.children())
             stage->addChild(c->clone());
         r->addChild(std::move(stage));
         return r;
     }
-    std::unique_ptr<Rocket> r = rocketOfStages(rocket, first, std::min(last, sd.stageCount - 1));
-    // The booster set hangs in the aft-most stage; the path's first index is that stage's in the
-    // whole rocket, `first` less in the copy.
-    if (sd.booster && last + 1 == sd.stageCount) {
-        Component* parent = r->child(static_cast<size_t>(sd.boosterPath[0]) - first);
-        for (size_t k = 1; k + 1 < sd.boosterPath.size(); ++k)
-            parent = parent->child(static_cast<size_t>(sd.boosterPath[k]));
-        parent->takeChild(static_cast<size_t>(sd.boosterPath.back()));
+    std::unique_ptr<Rocket> r = rocketOfStages(rocket, spec.first, spec.last);
+    // The copy holds the booster sets of stages first..last, in sd.boosters' order; the copy is
+    // this function's own, so the ones that have left are taken out of it.
+    const std::vector<const BoosterSet*> inCopy = separatingBoosterSets(*r);
+    size_t k = 0;
+    for (size_t b = 0; b < sd.boosters.size(); ++b) {
+        if (sd.boosters[b].stage < spec.first || sd.boosters[b].stage > spec.last)
+            continue;
+        const BoosterSet* set = inCopy[k++];
+        if (spec.attached[b])
+            sets->push_back({b, set});
+        else
+            const_cast<Component*>(set->parent())->takeChild(static_cast<size_t>(set->indexInParent()));
     }
     return r;
 }
@@ -220,15 +238,32 @@ void applyOptions(FlightSetup& s, const ResolvedDesign& resolved)
     }
 }
 
-// The body of stages first..last, flying from time `from` on, with its next separation (and,
-// through it, every later body).
-std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, size_t first, size_t last, double from)
+// The separation time of what OpenRocket counts as the stage below stage i (its stage order
+// puts a stage's booster sets right after it): stage i's first booster set, else stage i + 1;
+// never for the aft-most stage without booster sets and for a booster set.
+double lowerSeparationTime(const StagedDesign& sd, size_t i)
+{
+    if (i >= sd.stageCount)
+        return StageTimes::never;
+    for (size_t b = 0; b < sd.boosters.size(); ++b)
+        if (sd.boosters[b].stage == i)
+            return sd.times[sd.stageCount + b].separation_s;
+    return i + 1 < sd.stageCount ? sd.times[i + 1].separation_s : StageTimes::never;
+}
+
+// The body of `spec`, flying from time `from` on, with its next separation (and, through it,
+// every later body). `whole`: the body that leaves the pad (motor-fit warnings once).
+std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, const BodySpec& spec, double from, bool whole)
 {
     const Design& design = sd.resolved.design;
-    const std::unique_ptr<Rocket> body = bodyOfStages(sd, *design.rocket, first, last);
+    std::vector<std::pair<size_t, const Component*>> sets;
+    const std::unique_ptr<Rocket> body = bodyOf(sd, *design.rocket, spec, &sets);
     const std::vector<const Stage*> stages = stagesOf(*body);
-    const bool boosterOnly = sd.booster && first == sd.stageCount;
-    const bool withBooster = sd.booster && !boosterOnly && last == sd.stageCount;
+    const bool boosterOnly = spec.boosterOnly >= 0;
+    // Index in sd.motors / sd.times of the body's stage k.
+    const auto indexOf = [&](size_t k) {
+        return boosterOnly ? sd.stageCount + static_cast<size_t>(spec.boosterOnly) : spec.first + k;
+    };
     auto s = std::make_shared<FlightSetup>();
     s->perturbation = sd.perturbation;
     s->branchName = stages.front()->name();
@@ -239,7 +274,7 @@ std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, size_t firs
 
     double nozzleRadius = 0;
     for (size_t k = stages.size(); k-- > 0;) {
-        const size_t i = first + k;
+        const size_t i = indexOf(k);
         const Motor* motor = sd.motors[i];
         if (!motor)
             continue;
@@ -248,56 +283,77 @@ std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, size_t firs
             throw InputError({design.sourcePath, 0, "motor mount"},
                              "stage '" + stages[k]->name() + "' has no tube to hold its motor");
         MountedMotor m{*motor, motorForeX(mount, *motor), sd.times[i].ignition_s, stages[k]->name()};
-        if (i + 1 == first + stages.size())
+        if (k + 1 == stages.size())
             nozzleRadius = 0.5 * motor->diameter_m;
-        if (sd.warnings && first == 0 && last + 1 == sd.motors.size())
+        if (sd.warnings && whole)
             for (const std::string& msg : motorFitProblems(mount, motor->diameter_m, motor->length_m))
                 sd.warnings->push_back({{design.sourcePath, 0, "motor mount"}, msg});
         s->motors.push_back(std::move(m));
     }
-    if (withBooster && sd.motors[sd.stageCount]) {
+    for (const auto& [b, set] : sets) {
         // Each instance's motor, in the instance's mount (the body's frame is the rocket's here).
-        const Motor& motor = *sd.motors[sd.stageCount];
-        // Its path in this body: the stages before `first` are gone.
-        const Component* set = body.get();
-        for (size_t k = 0; k < sd.boosterPath.size(); ++k)
-            set = set->child(static_cast<size_t>(sd.boosterPath[k] - (k == 0 ? static_cast<int>(first) : 0)));
+        const Motor* motor = sd.motors[sd.stageCount + b];
+        if (!motor)
+            continue;
+        const BoosterSet& booster = *sd.boosters[b].set;
         const MotorMountInfo mount = findMotorMount(*set);
         if (!mount.found)
             throw InputError({design.sourcePath, 0, "motor mount"},
-                             "booster set '" + sd.booster->name() + "' has no tube to hold its motor");
-        for (int j = 0; j < sd.booster->instanceCount(); ++j)
-            s->motors.push_back({motor, motorForeX(mount, motor), sd.times[sd.stageCount].ignition_s,
-                                 sd.booster->name()});
+                             "booster set '" + booster.name() + "' has no tube to hold its motor");
+        for (int j = 0; j < booster.instanceCount(); ++j)
+            s->motors.push_back({*motor, motorForeX(mount, *motor), sd.times[sd.stageCount + b].ignition_s,
+                                 booster.name()});
     }
     s->aero = std::make_shared<AeroModel>(s->geometry, nozzleRadius);
     for (size_t k = 0; k < stages.size(); ++k) {
-        const StageTimes& t = sd.times[first + k];
+        const size_t i = indexOf(k);
+        const StageTimes& t = sd.times[i];
         for (RecoveryInfo r : recoveryDevices(*stages[k])) {
             r.ejectionTime_s = t.ejection_s;
             r.separationTime_s = t.separation_s + r.delay_s;
-            if (first + k + 1 < sd.times.size())
-                r.lowerSeparationTime_s = sd.times[first + k + 1].separation_s + r.delay_s;
+            r.lowerSeparationTime_s = lowerSeparationTime(sd, i) + r.delay_s;
             s->recovery.push_back(r);
         }
     }
     applyLaunchConditions(*s, sd.resolved, design.conditions);
     applyOptions(*s, sd.resolved);
+    if (boosterOnly)
+        return s;
 
-    // The next separation: the earliest of the stages below the first still to come.
-    size_t next = 0;
-    for (size_t i = first + 1; i <= last; ++i)
-        if (sd.times[i].separation_s >= from && std::isfinite(sd.times[i].separation_s)
-            && (next == 0 || sd.times[i].separation_s < sd.times[next].separation_s))
-            next = i;
-    if (next > 0) {
-        auto sep = std::make_shared<StageSeparation>();
-        sep->time_s = sd.times[next].separation_s;
-        sep->stage = next - first < stages.size() && !boosterOnly ? stages[next - first]->name() : sd.booster->name();
-        sep->upper = buildBody(sd, first, next - 1, sep->time_s);
-        sep->separated = buildBody(sd, next, last, sep->time_s);
-        s->nextSeparation = sep;
+    // The next separation: the earliest still to come of the stages below the first and of the
+    // attached booster sets (a stage before a booster set at the same instant).
+    double at = StageTimes::never;
+    size_t nextStage = 0;
+    int nextBooster = -1;
+    const auto candidate = [&](double t) { return t >= from && std::isfinite(t) && t < at; };
+    for (size_t i = spec.first + 1; i <= spec.last; ++i)
+        if (candidate(sd.times[i].separation_s)) {
+            at = sd.times[i].separation_s;
+            nextStage = i;
+        }
+    for (const auto& [b, set] : sets)
+        if (candidate(sd.times[sd.stageCount + b].separation_s)) {
+            at = sd.times[sd.stageCount + b].separation_s;
+            nextStage = 0;
+            nextBooster = static_cast<int>(b);
+        }
+    if (nextStage == 0 && nextBooster < 0)
+        return s;
+    auto sep = std::make_shared<StageSeparation>();
+    sep->time_s = at;
+    BodySpec upper = spec, separated = spec;
+    if (nextBooster >= 0) {
+        sep->stage = sd.boosters[static_cast<size_t>(nextBooster)].set->name();
+        upper.attached[static_cast<size_t>(nextBooster)] = false;
+        separated.boosterOnly = nextBooster;
+    } else {
+        sep->stage = stages[nextStage - spec.first]->name();
+        upper.last = nextStage - 1;
+        separated.first = nextStage;
     }
+    sep->upper = buildBody(sd, upper, at, false);
+    sep->separated = buildBody(sd, separated, at, false);
+    s->nextSeparation = sep;
     return s;
 }
 
@@ -308,7 +364,7 @@ FlightSetup buildSetup(const ResolvedDesign& resolved, const FlightPerturbation&
     const std::vector<const Stage*> stages = stagesOf(*design.rocket);
     if (stages.empty())
         throw InputError({design.sourcePath, 0, "stages"}, "the rocket has no stage");
-    StagedDesign sd{resolved, perturbation, warnings, {}, {}, {}, 0, nullptr, {}};
+    StagedDesign sd{resolved, perturbation, warnings, {}, {}, {}, 0, {}};
     const SimulationOptions& o = design.options;
     for (size_t i = 0; i < stages.size(); ++i) {
         const bool bottom = i + 1 == stages.size();
@@ -333,32 +389,45 @@ FlightSetup buildSetup(const ResolvedDesign& resolved, const FlightPerturbation&
         sd.rules.push_back(r);
     }
     sd.stageCount = stages.size();
-    sd.booster = separatingBoosterSet(*design.rocket);
-    if (sd.booster) {
-        for (const Component* c = sd.booster; c->parent(); c = c->parent())
-            sd.boosterPath.insert(sd.boosterPath.begin(), c->indexInParent());
-        const Motor* m = sd.booster->motor.get();
-        sd.motors.push_back(m);
-        StageRules r;
-        r.ignition = static_cast<int>(IgnitionEvent::Launch);
-        r.separation = sd.booster->separationEvent();
-        r.separationDelay_s = sd.booster->separationDelay_s();
-        r.hasMotor = m != nullptr;
-        r.burnTime_s = m ? m->burnTime_s() * perturbation.burnTimeScale : 0.0;
-        r.hasEjection = m && !sd.booster->motorPlugged();
-        r.ejectionDelay_s = sd.booster->motorDelay_s();
-        sd.rules.push_back(r);
-    }
     sd.times = planStaging(sd.rules);
+    // Each booster set: lit at launch, separating by its own rule from the stage holding it
+    // ("upper ignition": that stage's ignition, the stage above it in OpenRocket's order).
+    for (const BoosterSet* set : separatingBoosterSets(*design.rocket)) {
+        const Component* c = set;
+        while (c->parent() && c->parent()->parent())
+            c = c->parent();
+        const size_t stage = static_cast<size_t>(std::find(stages.begin(), stages.end(), c) - stages.begin());
+        sd.boosters.push_back({set, stage});
+        const Motor* m = set->motor.get();
+        sd.motors.push_back(m);
+        StageTimes t;
+        if (m) {
+            t.ignition_s = 0;
+            t.burnout_s = m->burnTime_s() * perturbation.burnTimeScale;
+            if (!set->motorPlugged())
+                t.ejection_s = t.burnout_s + set->motorDelay_s();
+        }
+        double event = StageTimes::never;
+        switch (static_cast<SeparationEvent>(set->separationEvent())) {
+        case SeparationEvent::Ejection: event = t.ejection_s; break;
+        case SeparationEvent::Burnout: event = t.burnout_s; break;
+        case SeparationEvent::UpperIgnition: event = sd.times[stage].ignition_s; break;
+        case SeparationEvent::Launch: event = 0.0; break;
+        case SeparationEvent::Never: break;
+        }
+        t.separation_s = event + set->separationDelay_s();
+        sd.times.push_back(t);
+    }
     if (warnings)
         for (size_t i = 1; i < stages.size(); ++i)
             if (sd.times[i].separation_s == 0.0)
                 warnings->push_back({{design.sourcePath, 0, "stages"},
                                      "stage '" + stages[i]->name() + "' separates at launch, on the rail"});
-    FlightSetup s = *buildBody(sd, 0, sd.rules.size() - 1, 0.0);
-    return s;
+    BodySpec whole;
+    whole.last = stages.size() - 1;
+    whole.attached.assign(sd.boosters.size(), true);
+    return *buildBody(sd, whole, 0.0, true);
 }
-
 } // namespace
 
 FlightSetup makeFlightSetup(const ResolvedDesign& design, const FlightPerturbation& perturbation, Warnings* warnings)

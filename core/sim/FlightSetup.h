@@ -113,9 +113,9 @@ struct FlightSetup {
 // Builds the snapshot from a design and its references (resolveDesign) with `perturbation`;
 // opens no file. A rocket of several stages gets its staging plan (core/sim/StagingPlan.h): each
 // stage's ignition and separation times, and the set-ups of the stack after each separation and
-// of each separated part (FlightSetup::nextSeparation); a booster set of the aft-most stage
-// (model/PodSet.h: separatingBoosterSet) is one more such part, its motors lit at launch, its
-// branch one of its instances. Throws InputError for anything the user must fix (bad geometry, no motor mount,
+// of each separated part (FlightSetup::nextSeparation); every booster set of every stage
+// (model/PodSet.h: separatingBoosterSets) is one more such part, its motors lit at launch,
+// leaving the stage that holds it by its own rule, its branch one of its instances. Throws InputError for anything the user must fix (bad geometry, no motor mount,
 // a drag model or atmosphere table the references do not hold). Motor-fit warnings go to
 // `warnings`.
 FlightSetup makeFlightSetup(const ResolvedDesign& design, const FlightPerturbation& perturbation = {},

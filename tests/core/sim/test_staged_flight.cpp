@@ -73,6 +73,64 @@ const FlightEvent* findEvent(const FlightResult& r, const std::string& type, int
     return nullptr;
 }
 
+
+// A booster set of `instances` 0.35 m tubes (each its own motor mount) on `tube`, burning `motor`
+// and separating at its burnout.
+BoosterSet& addBoosters(Component& tube, const std::string& name, const Motor& motor, int instances)
+{
+    auto set = std::make_unique<BoosterSet>();
+    set->setName(name);
+    set->mutableProps().set(PodSet::InstanceCountP, instances);
+    set->mutableProps().set(BoosterSet::SeparationEventP, static_cast<int>(SeparationEvent::Burnout));
+    set->mutableProps().set(BoosterSet::MotorPluggedP, 1);
+    set->motor = std::make_shared<const Motor>(motor);
+    auto& boosters = static_cast<BoosterSet&>(tube.addChild(std::move(set)));
+    auto t = std::make_unique<BodyTube>();
+    t->setProperty(BodyTube::Length, 0.35);
+    t->setProperty(BodyTube::OuterRadius, 0.02);
+    t->setProperty(BodyTube::Thickness, 0.001);
+    t->setProperty(BodyTube::MotorMount, 1);
+    boosters.addChild(std::move(t));
+    return boosters;
+}
+
+// One powered phase of duration t with constant mass flow md and exhaust speed ve from speed v
+// and height z at mass m0 (drag-free, uniform gravity): Tsiolkovsky's
+//   v' = v + ve ln(m0 / m1) - g t,  m1 = m0 - md t,
+// and its integral z' = z + v t - g t^2 / 2 + ve (t ln m0 - (m0 (ln m0 - 1) - m1 (ln m1 - 1)) / md).
+struct Phase {
+    double v, z;
+};
+Phase powered(Phase p, double m0, double md, double ve, double t)
+{
+    const double m1 = m0 - md * t;
+    return {p.v + ve * std::log(m0 / m1) - kG * t,
+            p.z + p.v * t - 0.5 * kG * t * t
+                + ve * (t * std::log(m0) - (m0 * (std::log(m0) - 1) - m1 * (std::log(m1) - 1)) / md)};
+}
+
+// The height a body reaches coasting from p (drag-free, uniform gravity).
+double coastTop(Phase p)
+{
+    return p.z + p.v * p.v / (2 * kG);
+}
+
+// The flight's last burnout is its `n`th (0-based), at time t with speed v.
+void lastBurnoutIs(const FlightResult& r, int n, double t, double v)
+{
+    const FlightEvent* last = findEvent(r, "burnout", n);
+    QVERIFY(last && !findEvent(r, "burnout", n + 1));
+    LOFT_COMPARE_REL(last->time_s, t, 1e-9);
+    LOFT_COMPARE_REL(last->velocity_mps, v, 1e-6);
+}
+
+const FlightResult* branchNamed(const FlightResult& r, const std::string& name)
+{
+    for (const FlightResult& b : r.branches)
+        if (b.branchName == name)
+            return &b;
+    return nullptr;
+}
 } // namespace
 
 class TestStagedFlight : public QObject {
@@ -188,6 +246,112 @@ private slots:
         // The booster coasts from (z1, v1) to z1 + v1^2 / 2g.
         LOFT_COMPARE_REL(r.branches[0].apogee_m, z1 + v1 * v1 / (2 * kG), 1e-6);
         LOFT_COMPARE_REL(r.branches[0].timeToApogee_s, tb + v1 / kG, 1e-6);
+    }
+
+    // Two booster sets on the sustainer, each separating at its own burnout: A (2 instances)
+    // burns tb, B (2 instances) 2 tb, the sustainer 3 tb; every motor the same thrust T and mass
+    // flow mdot (ve = T / mdot). Rocket equation per phase (Phase: powered):
+    //   0..tb    5 motors, from the pad         -> (v1, z1); A leaves
+    //   tb..2tb  3 motors, from m02 = stack at tb -> (v2, z2); B leaves
+    //   2tb..3tb the sustainer alone, from m03  -> v3
+    // and each set's branch (one instance) coasts from its separation to z + v^2 / 2g.
+    void twoBoosterSetsSeparateEachByItsOwnRule()
+    {
+        const double T = 300, tb = 0.8, mp = 0.08, mMotor = 0.2;
+        const Motor a = test::constantThrustMotor(T, tb, mp, mMotor);
+        const Motor b = test::constantThrustMotor(T, 2 * tb, 2 * mp, mMotor + mp);
+        const Motor sustainer = test::constantThrustMotor(T, 3 * tb, 3 * mp, mMotor + 2 * mp);
+        Design d;
+        d.rocket->takeChild(0);
+        Component& st = d.rocket->addChild(tubeStage("Sustainer"));
+        addBoosters(*st.child(0), "Boosters A", a, 2);
+        addBoosters(*st.child(0), "Boosters B", b, 2).mutableProps().set(PodSet::AngleOffsetP, M_PI / 2);
+        FlightSetup s = dragFreeSetup(d, sustainer);
+        QCOMPARE(s.motors.size(), size_t(5));
+        QVERIFY(s.nextSeparation);
+        QCOMPARE(s.nextSeparation->stage, std::string("Boosters A"));
+        QCOMPARE(s.nextSeparation->time_s, tb);
+        const FlightSetup& afterA = *s.nextSeparation->upper;
+        QCOMPARE(afterA.motors.size(), size_t(3));
+        QVERIFY(afterA.nextSeparation);
+        QCOMPARE(afterA.nextSeparation->stage, std::string("Boosters B"));
+        QCOMPARE(afterA.nextSeparation->time_s, 2 * tb);
+        const FlightSetup& afterB = *afterA.nextSeparation->upper;
+        QCOMPARE(afterB.motors.size(), size_t(1));
+        QVERIFY(!afterB.nextSeparation);
+        // Mass is conserved at each separation (the branch flies one of the two instances).
+        LOFT_COMPARE_REL(afterA.massAt(tb).mass_kg + 2 * s.nextSeparation->separated->massAt(tb).mass_kg,
+                         s.massAt(tb).mass_kg, 1e-12);
+        LOFT_COMPARE_REL(afterB.massAt(2 * tb).mass_kg + 2 * afterA.nextSeparation->separated->massAt(2 * tb).mass_kg,
+                         afterA.massAt(2 * tb).mass_kg, 1e-12);
+
+        const FlightResult r = simulateFlight(s);
+        QVERIFY2(r.ok(), r.failureMessage.c_str());
+        QCOMPARE(r.branches.size(), size_t(2));
+        const FlightResult* ba = branchNamed(r, "Boosters A");
+        const FlightResult* bb = branchNamed(r, "Boosters B");
+        QVERIFY(ba && bb);
+        const double mdot = mp / tb, ve = T / mdot;
+        const Phase p1 = powered({0, 0}, s.massAt(0).mass_kg, 5 * mdot, ve, tb);
+        const Phase p2 = powered(p1, afterA.massAt(tb).mass_kg, 3 * mdot, ve, tb);
+        const Phase p3 = powered(p2, afterB.massAt(2 * tb).mass_kg, mdot, ve, tb);
+        const FlightEvent* sepA = findEvent(r, "separation", 0);
+        const FlightEvent* sepB = findEvent(r, "separation", 1);
+        QVERIFY(sepA && sepB);
+        QCOMPARE(sepA->name, std::string("Boosters A"));
+        QCOMPARE(sepB->name, std::string("Boosters B"));
+        LOFT_COMPARE_REL(sepA->velocity_mps, p1.v, 1e-6);
+        LOFT_COMPARE_REL(sepB->time_s, 2 * tb, 1e-9);
+        LOFT_COMPARE_REL(sepB->velocity_mps, p2.v, 1e-6);
+        lastBurnoutIs(r, 4, 3 * tb, p3.v);  // A's two, B's two, then the sustainer's
+        LOFT_COMPARE_REL(ba->apogee_m, coastTop(p1), 1e-6);
+        LOFT_COMPARE_REL(bb->apogee_m, coastTop(p2), 1e-6);
+    }
+
+    // A booster set on the upper of two stages: lit at launch, it leaves the whole stack at its
+    // burnout tb; the booster stage burns 2 tb and separates at its burnout, where the sustainer
+    // lights (lower burnout) and burns tb. Phases: 3 motors, then the booster stage's alone,
+    // then the sustainer's; the strap-on's and the booster stage's branches coast from their
+    // separations.
+    void boosterSetOnAnUpperStageSeparates()
+    {
+        const double T = 300, tb = 0.8, mp = 0.08, mMotor = 0.2;
+        const Motor strapOn = test::constantThrustMotor(T, tb, mp, mMotor);
+        const Motor bottom = test::constantThrustMotor(T, 2 * tb, 2 * mp, mMotor + mp);
+        Design d;
+        d.rocket->takeChild(0);
+        Component& st = d.rocket->addChild(tubeStage("Sustainer"));
+        Component& booster = d.rocket->addChild(tubeStage("Booster"));
+        auto& sustainer = static_cast<Stage&>(st);
+        sustainer.motor = std::make_shared<const Motor>(strapOn);
+        sustainer.mutableProps().set(Stage::IgnitionEventP, static_cast<int>(IgnitionEvent::LowerBurnout));
+        sustainer.mutableProps().set(Stage::MotorPluggedP, 1);
+        booster.mutableProps().set(Stage::SeparationEventP, static_cast<int>(SeparationEvent::Burnout));
+        addBoosters(*st.child(0), "Strap-ons", strapOn, 2);
+        FlightSetup s = dragFreeSetup(d, bottom);
+        QVERIFY(s.nextSeparation);
+        QCOMPARE(s.nextSeparation->stage, std::string("Strap-ons"));
+        QCOMPARE(s.nextSeparation->time_s, tb);
+        const FlightSetup& stack = *s.nextSeparation->upper;
+        QVERIFY(stack.nextSeparation);
+        QCOMPARE(stack.nextSeparation->stage, std::string("Booster"));
+        QCOMPARE(stack.nextSeparation->time_s, 2 * tb);
+        const FlightSetup& top = *stack.nextSeparation->upper;
+
+        const FlightResult r = simulateFlight(s);
+        QVERIFY2(r.ok(), r.failureMessage.c_str());
+        QCOMPARE(r.branches.size(), size_t(2));
+        const FlightResult* straps = branchNamed(r, "Strap-ons");
+        const FlightResult* bs = branchNamed(r, "Booster");
+        QVERIFY(straps && bs);
+        const double mdot = mp / tb, ve = T / mdot;
+        const Phase p1 = powered({0, 0}, s.massAt(0).mass_kg, 3 * mdot, ve, tb);
+        const Phase p2 = powered(p1, stack.massAt(tb).mass_kg, mdot, ve, tb);
+        const Phase p3 = powered(p2, top.massAt(2 * tb).mass_kg, mdot, ve, tb);
+        LOFT_COMPARE_REL(findEvent(r, "separation", 0)->velocity_mps, p1.v, 1e-6);
+        lastBurnoutIs(r, 3, 3 * tb, p3.v);  // the strap-ons' two, the booster's, the sustainer's
+        LOFT_COMPARE_REL(straps->apogee_m, coastTop(p1), 1e-6);
+        LOFT_COMPARE_REL(bs->apogee_m, coastTop(p2), 1e-6);
     }
 
     void planFollowsTheRules()
