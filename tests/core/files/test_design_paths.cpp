@@ -9,6 +9,8 @@
 #include "files/DesignFiles.h"
 #include "files/DesignPaths.h"
 #include "io/LoftFile.h"
+#include "model/BodyTube.h"
+#include "model/PodSet.h"
 #include "sim/ResolvedDesign.h"
 #include "util/Angles.h"
 #include "weather/WeatherFile.h"
@@ -117,6 +119,25 @@ private slots:
         upper->motorRef = "sustainer.rse";
         rebaseDesignPaths(d, "/work/b/design.loft");
         QCOMPARE(upper->motorRef, std::string("../a/sustainer.rse"));
+    }
+
+    void podAndBoosterSetMotorsAreRebased()
+    {
+        Design d = readLoftFile(std::string(LOFT_RESOURCES_DIR) + "/examples/two-stage-hpr.loft");
+        Component* bottom = d.rocket->child(d.rocket->childCount() - 1);
+        Component* tube = nullptr;
+        for (size_t i = 0; i < bottom->childCount() && !tube; ++i)
+            if (dynamic_cast<BodyTube*>(bottom->child(i)))
+                tube = bottom->child(i);
+        QVERIFY(tube);
+        auto& boosters = static_cast<BoosterSet&>(tube->addChild(std::make_unique<BoosterSet>()));
+        boosters.motorRef = "motors/booster.eng#H128W";
+        auto& pods = static_cast<PodSet&>(tube->addChild(std::make_unique<PodSet>()));
+        pods.motorRef = "pod.rse";
+        d.sourcePath = "/work/a/design.loft";
+        rebaseDesignPaths(d, "/work/b/c/design.loft");
+        QCOMPARE(boosters.motorRef, std::string("../../a/motors/booster.eng#H128W"));
+        QCOMPARE(pods.motorRef, std::string("../../a/pod.rse"));
     }
 
     void orkExportKeepsTheWeatherAsWindAndSiteAir()
