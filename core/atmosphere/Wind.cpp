@@ -183,6 +183,7 @@ WindModel WindModel::withTurbulence(double intensity, uint64_t seed, double dura
     WindModel w = *this;
     w.intensity_ = intensity;
     w.noise_.reset();
+    w.history_.reset();
     if (intensity == 0.0)
         return w;
     const size_t n = static_cast<size_t>(std::ceil(duration_s / kTurbulenceStep_s)) + 1;
@@ -193,6 +194,43 @@ WindModel WindModel::withTurbulence(double intensity, uint64_t seed, double dura
         series->push_back(noise.next());
     w.noise_ = std::move(series);
     return w;
+}
+
+WindModel WindModel::withSpeedHistory(std::vector<double> time_s, std::vector<double> factor) const
+{
+    if (time_s.size() != factor.size())
+        throw InputError({"", 0, "wind speed history"}, "times and factors differ in length");
+    if (time_s.empty())
+        throw InputError({"", 0, "wind speed history"}, "the history is empty");
+    for (size_t i = 0; i < time_s.size(); ++i) {
+        const std::string at = "wind speed history sample " + std::to_string(i + 1);
+        if (!std::isfinite(time_s[i]) || (i > 0 && !(time_s[i] > time_s[i - 1])))
+            throw InputError({"", 0, at + " time"}, "times must be finite and strictly increasing");
+        if (!(std::abs(factor[i]) <= 10.0))
+            throw InputError({"", 0, at + " factor"}, "the speed factor must be within -10..10");
+    }
+    WindModel w = *this;
+    w.intensity_ = 0;
+    w.noise_.reset();
+    w.history_ = std::make_shared<const SpeedHistory>(SpeedHistory{std::move(time_s), std::move(factor)});
+    return w;
+}
+
+double WindModel::gustFactorAt(double time_s) const
+{
+    if (!history_)
+        return noise_ ? 1.0 + intensity_ * turbulenceAt(time_s) : 1.0;
+    if (std::isnan(time_s))
+        return time_s;
+    const std::vector<double>& t = history_->time_s;
+    const std::vector<double>& f = history_->factor;
+    if (time_s <= t.front())
+        return f.front();
+    if (time_s >= t.back())
+        return f.back();
+    const size_t hi = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), time_s) - t.begin());
+    const size_t lo = hi - 1;
+    return f[lo] + (time_s - t[lo]) / (t[hi] - t[lo]) * (f[hi] - f[lo]);
 }
 
 double WindModel::turbulenceAt(double time_s) const
@@ -258,9 +296,9 @@ double WindModel::meanSpeedAt(double altitudeAgl_m) const
 WindSample WindModel::velocityAt(double altitudeAgl_m, double time_s) const
 {
     const WindSample m = meanVelocityAt(altitudeAgl_m);
-    if (!noise_)
+    if (!noise_ && !history_)
         return m;
-    const double factor = 1.0 + intensity_ * turbulenceAt(time_s);
+    const double factor = gustFactorAt(time_s);
     return {m.east_mps * factor, m.north_mps * factor};
 }
 

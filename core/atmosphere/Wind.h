@@ -22,6 +22,11 @@
 // Outside [0, duration_s] the series is mirrored (continuous, same statistics). A speed can
 // momentarily reverse when intensity n(t) < -1, as for a real gusty light wind.
 //
+// Speed history (withSpeedHistory): instead of generated turbulence, the speed factor is a
+// recorded one, v(h, t) = vmean(h) f(t), linear in t between the samples and held beyond the
+// ends (a wind measured at the pad, or the realised wind a simulator stored with its flight:
+// OpenRocket's time series keep the wind speed of each step, tests/validation).
+//
 // WindModel is immutable after construction and cheap to copy (shared data). velocityAt() and
 // meanSpeedAt() do not allocate or throw; NaN altitude or time gives NaN components.
 // Factories throw InputError for: negative, non-finite or > 200 m/s speed, a direction outside
@@ -75,6 +80,9 @@ public:
     static WindModel fromSounding(const SoundingData& levels, double siteElevation_m);
 
     WindModel withTurbulence(double intensity /*0..1*/, uint64_t seed, double duration_s = 600) const;
+    // The speed factor f(t) from samples (time_s strictly increasing and finite, factor finite and
+    // within -10..10); replaces any turbulence. InputError naming the sample otherwise.
+    WindModel withSpeedHistory(std::vector<double> time_s, std::vector<double> factor) const;
 
     WindSample velocityAt(double altitudeAgl_m, double time_s) const; // m/s, air velocity
     double meanSpeedAt(double altitudeAgl_m) const;
@@ -83,6 +91,9 @@ public:
     double turbulenceIntensity() const { return intensity_; }
     // Unit-variance turbulence factor n(t) (0 without turbulence).
     double turbulenceAt(double time_s) const;
+    // What the mean wind is multiplied by at time_s: the speed history's f(t), else
+    // 1 + intensity n(t) (1 exactly in a steady wind).
+    double gustFactorAt(double time_s) const;
 
 private:
     struct Profile {
@@ -91,6 +102,10 @@ private:
 
     std::shared_ptr<const Profile> profile_;          // null: no wind
     std::shared_ptr<const std::vector<double>> noise_; // null: no turbulence
+    struct SpeedHistory {
+        std::vector<double> time_s, factor;
+    };
+    std::shared_ptr<const SpeedHistory> history_;      // null: none
     double intensity_ = 0;
 };
 

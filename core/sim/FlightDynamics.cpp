@@ -48,8 +48,8 @@ void FlightDynamics::airAndWind(double z, double t, AirState& air, Vec3& wind) c
 {
     WindSample mean;
     altitudeTable_.at(z, air, mean);
-    // WindModel::velocityAt's gust factor on the tabulated mean (1 exactly without turbulence).
-    const double factor = 1.0 + s_.wind.turbulenceIntensity() * s_.wind.turbulenceAt(t);
+    // WindModel::velocityAt's gust factor on the tabulated mean (1 exactly in a steady wind).
+    const double factor = s_.wind.gustFactorAt(t);
     wind = Vec3(mean.east_mps * factor, mean.north_mps * factor, 0.0);
 }
 

@@ -342,6 +342,44 @@ private slots:
             LOFT_COMPARE_ABS(low, -4.0 * 0.25 * w.turbulenceAt(t), 1e-12);
         }
     }
+
+    void speedHistoryScalesTheMean()
+    {
+        // f(t) linear between the samples and held beyond them, on the local mean vector:
+        // from 90 deg at 4 m/s the air moves west (east = -4), at 2 s f = 1.25 (half-way 1.0-1.5).
+        const WindModel w = WindModel::table({0.0, 1000.0}, {4.0, 8.0}, {90.0, 90.0})
+                                .withTurbulence(0.25, 5)
+                                .withSpeedHistory({1.0, 3.0, 4.0}, {1.0, 1.5, 0.5});
+        QCOMPARE(w.turbulenceIntensity(), 0.0);  // the history replaces the generated gusts
+        LOFT_COMPARE_ABS(w.velocityAt(0.0, 2.0).east_mps, -4.0 * 1.25, 1e-12);
+        LOFT_COMPARE_ABS(w.velocityAt(1000.0, 3.5).east_mps, -8.0 * 1.0, 1e-12);
+        LOFT_COMPARE_ABS(w.velocityAt(0.0, 0.0).east_mps, -4.0, 1e-12);   // before: the first factor
+        LOFT_COMPARE_ABS(w.velocityAt(0.0, 99.0).east_mps, -2.0, 1e-12);  // after: the last
+        LOFT_COMPARE_ABS(w.gustFactorAt(3.0), 1.5, 1e-12);
+        QVERIFY(std::isnan(w.gustFactorAt(std::nan(""))));
+        // A steady wind's factor is exactly 1; turbulence's is 1 + intensity n(t).
+        QCOMPARE(WindModel::constant(3.0, 0.0).gustFactorAt(7.0), 1.0);
+        const WindModel gusty = WindModel::constant(3.0, 0.0).withTurbulence(0.2, 9);
+        QCOMPARE(gusty.gustFactorAt(1.3), 1.0 + 0.2 * gusty.turbulenceAt(1.3));
+    }
+
+    void speedHistoryRejectsBadInput()
+    {
+        const WindModel w = WindModel::constant(3.0, 0.0);
+        QVERIFY_THROWS_EXCEPTION(InputError, w.withSpeedHistory({}, {}));
+        QVERIFY_THROWS_EXCEPTION(InputError, w.withSpeedHistory({0.0, 1.0}, {1.0}));
+        QVERIFY_THROWS_EXCEPTION(InputError, w.withSpeedHistory({0.0, 0.0}, {1.0, 1.0}));
+        QVERIFY_THROWS_EXCEPTION(InputError, w.withSpeedHistory({1.0, 0.5}, {1.0, 1.0}));
+        QVERIFY_THROWS_EXCEPTION(InputError, w.withSpeedHistory({0.0, std::nan("")}, {1.0, 1.0}));
+        QVERIFY_THROWS_EXCEPTION(InputError, w.withSpeedHistory({0.0, 1.0}, {1.0, std::nan("")}));
+        QVERIFY_THROWS_EXCEPTION(InputError, w.withSpeedHistory({0.0}, {11.0}));
+        try {
+            w.withSpeedHistory({0.0, 1.0, 1.0}, {1.0, 1.0, 1.0});
+            QFAIL("no InputError");
+        } catch (const InputError& e) {
+            QVERIFY(QString(e.what()).contains("sample 3 time"));
+        }
+    }
 };
 
 QTEST_APPLESS_MAIN(TestWind)

@@ -36,6 +36,20 @@ FlightSetup dragFreeSetup(double T, double tb, double mp, double mMotor, double 
     return s;
 }
 
+// A 2 m rail, 250 N for 2 s, a 1.2 m parachute opening at apogee; `windFrom_deg` < 0: no wind.
+FlightSetup chuteSetup(double windSpeed_mps = 0, double windFrom_deg = -1)
+{
+    Design d = test::simpleRocket(true, 1.2);
+    d.conditions.props.set(LaunchConditions::RailLength, 2.0);
+    if (windFrom_deg >= 0) {
+        d.conditions.props.set(LaunchConditions::WindSpeed, windSpeed_mps);
+        d.conditions.props.set(LaunchConditions::WindFrom, windFrom_deg * M_PI / 180.0);
+        d.conditions.props.set(LaunchConditions::Turbulence, 0.0);
+    }
+    const Motor motor = test::constantThrustMotor(250, 2.0, 0.15, 0.35);
+    return makeFlightSetup(resolveDesign(d, &motor));
+}
+
 } // namespace
 
 class TestFlightClosedForm : public QObject {
@@ -88,10 +102,7 @@ private slots:
     void terminalDescentRate()
     {
         // Under a parachute the descent settles at v = sqrt(2 m g / (rho C_D A)).
-        Design d = test::simpleRocket(true, 1.2);
-        d.conditions.props.set(LaunchConditions::RailLength, 2.0);
-        const Motor motor = test::constantThrustMotor(250, 2.0, 0.15, 0.35);
-        FlightSetup s = makeFlightSetup(resolveDesign(d, &motor));
+        const FlightSetup s = chuteSetup();
         SimulationControl c;
         c.recordSeries = true;
         const FlightResult r = simulateFlight(s, c);
@@ -105,6 +116,40 @@ private slots:
         // and density at the ground as in the formula (g at the ground differs by < 1e-4).
         LOFT_COMPARE_REL(r.groundHitVelocity_mps, vTerminal, 2e-3);
         LOFT_COMPARE_REL(r.deployments[0].descentRate_mps, vTerminal, 2e-3);
+    }
+
+    void descentDriftsAtTheWindSpeed()
+    {
+        // Under a parachute the horizontal drag vanishes only when the rocket moves with the air
+        // (drag is along the relative velocity): once the deployment transient has died out
+        // (horizontal relaxation time m / (rho V C_D A / 2), under a second here) it drifts at the
+        // wind's speed, also when that speed changes in time (a speed history: 4 m/s, then 6).
+        FlightSetup s = chuteSetup(4.0, 270.0);  // blows toward east
+        SimulationControl c;
+        c.recordSeries = true;
+        const FlightResult calm = simulateFlight(s, c);
+        QVERIFY2(calm.ok(), calm.failureMessage.c_str());
+        QCOMPARE(calm.deployments.size(), size_t(1));
+        const double td = calm.deployments[0].time_s, tg = calm.flightTime_s;
+        QVERIFY(tg - td > 30);
+        const double tStep = td + 0.5 * (tg - td);
+        s.wind = s.wind.withSpeedHistory({0.0, tStep, tStep + 1.0}, {1.0, 1.0, 1.5});
+        const FlightResult r = simulateFlight(s, c);
+        QVERIFY2(r.ok(), r.failureMessage.c_str());
+        const FlightTimeSeries& ts = r.series;
+        const int ti = ts.columnIndex("time"), ei = ts.columnIndex("east");
+        const auto eastAt = [&](double t) {
+            for (const auto& row : ts.rows)
+                if (row[ti] >= t - 1e-9)
+                    return row[ei];
+            return std::nan("");
+        };
+        const auto driftSpeed = [&](double t0, double t1) { return (eastAt(t1) - eastAt(t0)) / (t1 - t0); };
+        // 10 s after each change the lag is below exp(-10) of the change.
+        LOFT_COMPARE_REL(driftSpeed(td + 10.0, tStep), 4.0, 1e-3);
+        LOFT_COMPARE_REL(driftSpeed(tStep + 11.0, tg - 1.0), 6.0, 1e-3);
+        // The history leaves the mean wind's ascent alone until it changes: same apogee.
+        LOFT_COMPARE_REL(r.apogee_m, calm.apogee_m, 1e-9);
     }
 
     void apogeeConvergesWithTolerance()
