@@ -32,6 +32,9 @@ const std::vector<PropertySpec>& LaunchConditions::specs()
         {"turbulence", "Turbulence intensity", Quantity::Ratio, 0, 0, 1, false, {},
          "Standard deviation of wind speed / mean wind speed"},
         {"turbulence_seed", "Turbulence seed", Quantity::Count, 1, 0, 4294967295.0, false, {}, ""},
+        {"rail_exit", "Rail exit", Quantity::Choice, 0, 0, 1, false, {"aft_guide", "travel"},
+         "aft_guide: when the aft rail guide passes the rail's top (the aft end starts at the rail's "
+         "foot); travel: when the rocket has moved one rail length (OpenRocket's launch rod)"},
     };
     return s;
 }

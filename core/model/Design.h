@@ -20,7 +20,13 @@ class Motor;
 struct LaunchConditions {
     enum Property { RailLength = 0, RailAngle, RailAzimuth, SiteElevation, Latitude, Longitude,
                     UseSiteAtmosphere, SiteTemperature, SitePressure, WindSpeed, WindFrom,
-                    Turbulence, TurbulenceSeed, Count };
+                    Turbulence, TurbulenceSeed, RailExit, Count };
+    // When the rail stops guiding the rocket (RailExit). AftGuide: its aft rail guide passes the
+    // rail's top, the rocket's aft end starting at the rail's foot (seed-errata 7), Loft's own
+    // rule. Travel: it has moved one rail length, whatever its guides: OpenRocket's launch rod
+    // (every simulation stored in its files clears the rod when the displacement reaches the rod
+    // length, guides far ahead of the aft end included), so the .ork reader sets it.
+    enum RailExitChoice { RailExitAftGuide = 0, RailExitTravel };
     static const std::vector<PropertySpec>& specs();
     PropertySet props{&specs()};
     // Optional wind levels (altitude above ground, speed, direction it blows from); when

@@ -182,6 +182,8 @@ void applyOrkConditions(const OrkXmlContext& ctx, const pugi::xml_node& c, Desig
             setChecked(index, *v * scale, element);
     };
     read(LaunchConditions::RailLength, "launchrodlength", 1);
+    // OpenRocket's rod length is the distance the rocket moves on it (Design.h, RailExitChoice).
+    p.set(LaunchConditions::RailExit, LaunchConditions::RailExitTravel);
     read(LaunchConditions::RailAngle, "launchrodangle", kRadiansPerDegree);
     read(LaunchConditions::SiteElevation, "launchaltitude", 1);
     read(LaunchConditions::Latitude, "launchlatitude", kRadiansPerDegree);

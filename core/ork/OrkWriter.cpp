@@ -398,7 +398,14 @@ void Writer::simulation(pugi::xml_node sims, const Config& config)
     text(s, "calculator", "BarrowmanCalculator");
     pugi::xml_node c = s.append_child("conditions");
     text(c, "configid", config.motor && mount_ ? config.id : "");
-    number(c, "launchrodlength", lc.get(LaunchConditions::RailLength));
+    // OpenRocket's rod length is the distance the rocket moves on it (Design.h, RailExitChoice):
+    // under Loft's aft-guide rule that is the rail less the aft guide's distance from the aft end.
+    double rodTravel = lc.get(LaunchConditions::RailLength);
+    if (lc.get(LaunchConditions::RailExit) == LaunchConditions::RailExitAftGuide) {
+        const RocketGeometry g = buildGeometry(*design_.rocket);
+        rodTravel = std::max(0.0, rodTravel - (g.length_m - g.aftGuideX_m));
+    }
+    number(c, "launchrodlength", rodTravel);
     text(c, "launchintowind", "false");
     number(c, "launchrodangle", lc.get(LaunchConditions::RailAngle) * kDegreesPerRadian);
     number(c, "launchroddirection", lc.get(LaunchConditions::RailAzimuth) * kDegreesPerRadian);

@@ -138,8 +138,11 @@ void applyLaunchConditions(FlightSetup& s, const ResolvedDesign& resolved, const
     s.railInclination_rad = c.get(LaunchConditions::RailAngle);
     s.railAzimuth_rad = c.get(LaunchConditions::RailAzimuth);
     // The rocket starts with its aft end at the foot of the rail; it leaves the rail when its
-    // aft guide passes the rail's top end (seed-errata 7: not when the CG has moved one length).
-    s.railTravel_m = std::max(1e-3, s.railLength_m - (s.geometry.length_m - s.geometry.aftGuideX_m));
+    // aft guide passes the rail's top end (seed-errata 7: not when the CG has moved one length),
+    // or, under OpenRocket's rule for its launch rod, once it has moved the rail's length.
+    const bool travelRule = c.get(LaunchConditions::RailExit) == LaunchConditions::RailExitTravel;
+    s.railTravel_m = std::max(1e-3, travelRule ? s.railLength_m
+                                               : s.railLength_m - (s.geometry.length_m - s.geometry.aftGuideX_m));
 }
 
 namespace {

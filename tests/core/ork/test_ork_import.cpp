@@ -271,6 +271,9 @@ void TestOrkImport::simpleModelRocketEqualsItsXml()
     QCOMPARE(QString::fromStdString(f.libraryMotor->digest.substr(0, 8)), QString("22aec012"));
     LOFT_COMPARE_ABS(f.design.options.get(SimulationOptions::MotorDelay), 3.0, 1e-12);
     LOFT_COMPARE_ABS(f.design.conditions.get(LaunchConditions::RailLength), 1.0, 1e-12);
+    // OpenRocket's rod length is the rocket's travel on it (its stored flight clears the rod at
+    // 1.05 m of height, the lug 0.13 m ahead of the aft end notwithstanding).
+    QCOMPARE(f.design.conditions.get(LaunchConditions::RailExit), double(LaunchConditions::RailExitTravel));
     LOFT_COMPARE_ABS(f.design.conditions.get(LaunchConditions::WindSpeed), 2.0, 1e-12);
     LOFT_COMPARE_ABS(f.design.conditions.get(LaunchConditions::WindFrom), M_PI / 2, 1e-12);
     LOFT_COMPARE_ABS(f.design.conditions.get(LaunchConditions::Turbulence), 0.1, 1e-12);

@@ -48,6 +48,7 @@ private slots:
     void roundTripKeepsTheDesign();
     void writesOnlyElementsOpenRocketUses();
     void unwritablePathIsAnInputError();
+    void aftGuideRailIsWrittenAsTheRodTravel();
 };
 
 void TestOrkWriter::roundTripKeepsTheDesign_data()
@@ -149,6 +150,29 @@ void TestOrkWriter::unwritablePathIsAnInputError()
     } catch (const InputError& e) {
         QCOMPARE(e.where().file, std::string("/nonexistent-dir/x.ork"));
     }
+}
+
+void TestOrkWriter::aftGuideRailIsWrittenAsTheRodTravel()
+{
+    // Under Loft's aft-guide rule a 1 m rail guides the rocket over 1 m less its aft guide's
+    // distance from the aft end; OpenRocket's rod guides it over its whole length, so that
+    // distance is the rod length written, and the file reads back under OpenRocket's rule.
+    Warnings w;
+    OrkFlight a = readOrkFlight((kOr + "/examples/A simple model rocket.ork").toStdString(), "4", &w);
+    a.design.conditions.props.set(LaunchConditions::RailExit, LaunchConditions::RailExitAftGuide);
+    a.design.conditions.props.set(LaunchConditions::RailLength, 1.0);
+    for (auto& sim : a.design.simulations) {
+        sim.conditions.props.set(LaunchConditions::RailExit, LaunchConditions::RailExitAftGuide);
+        sim.conditions.props.set(LaunchConditions::RailLength, 1.0);
+    }
+    const RocketGeometry g = buildGeometry(*a.design.rocket);
+    QVERIFY(g.length_m - g.aftGuideX_m > 0.05);  // the lug sits well ahead of the aft end
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/out.ork").toStdString();
+    writeOrkFile(a.design, path, &w, a.libraryMotor);
+    const OrkFlight b = readOrkFlight(path, "", &w);
+    QCOMPARE(b.design.conditions.get(LaunchConditions::RailExit), double(LaunchConditions::RailExitTravel));
+    LOFT_COMPARE_ABS(b.design.conditions.get(LaunchConditions::RailLength), 1.0 - (g.length_m - g.aftGuideX_m), 1e-9);
 }
 
 QTEST_APPLESS_MAIN(TestOrkWriter)

@@ -108,6 +108,16 @@ private slots:
         // Aft button at 0.3 + 0.2 + 0.5 = 1.0 m from the tip (+ its radius), rocket 1.3 m long.
         const double aftButton = 1.0 + 0.5 * 0.0113;
         LOFT_COMPARE_REL(s2.railTravel_m, 2.0 - (1.3 - aftButton), 1e-9);
+        // OpenRocket's launch rod (the rule its .ork files carry): the rocket leaves once it has
+        // moved the rod's length, wherever its guides sit.
+        d.conditions.props.set(LaunchConditions::RailExit, LaunchConditions::RailExitTravel);
+        const FlightSetup s3 = setupFor(d, m);
+        LOFT_COMPARE_REL(s3.railTravel_m, 2.0, 1e-12);
+        const FlightResult r3 = simulateFlight(s3);
+        QVERIFY2(r3.ok(), r3.failureMessage.c_str());
+        for (const FlightEvent& e : r3.events)
+            if (e.type == "rail_exit")
+                LOFT_COMPARE_REL(e.altitude_m, 2.0, 1e-6);  // vertical rail: the travel is the height
     }
 
     void windIsWhereItBlowsFrom()
