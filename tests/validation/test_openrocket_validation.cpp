@@ -4,8 +4,8 @@
 // Loft models completely:
 //   apogee within 5 % of OpenRocket for every one, median |difference| at most 2 %;
 //   maximum velocity and time to apogee within 5 % for every one;
-//   the liftoff state (mass within 1.5 %, CG and CP within 0.5 % of the length) for every one.
-// The landing point's drift is reported with its target (median within 3 %), not held.
+//   the liftoff state (mass within 1.5 %, CG and CP within 0.5 % of the length) for every one;
+//   the landing point's drift, in the wind OpenRocket's flight met, median |difference| at most 3 %.
 // Flights that differ from OpenRocket's by construction (simulation
 // extensions) are flown as far as possible and listed, but not held to the targets. Which flights
 // are held is listed here (kHeld), not decided by the importer, and their count is pinned: a
@@ -149,6 +149,9 @@ struct Flight {
     // Loft's landing point in the mean wind (no turbulence): OpenRocket's stored flight is one
     // draw of its random turbulence, and Loft's is one fixed draw (seed 1) for every flight.
     double meanWindEast = NAN, meanWindNorth = NAN;
+    // Loft's landing point in the wind OpenRocket's flight met: the stored series keeps the
+    // wind speed of every step (its realised turbulence), and Loft flies that speed history.
+    double orWindEast = NAN, orWindNorth = NAN;
 };
 
 std::vector<QMap<QString, QString>> csv()
@@ -308,6 +311,50 @@ void landingInMeanWind(const OrkFlight& f, Flight& out, Warnings& w)
     }
 }
 
+// `s` with its wind (and that of every set-up it separates into) replaced by `wind`.
+FlightSetup withWind(FlightSetup s, const WindModel& wind)
+{
+    s.wind = wind;
+    if (s.nextSeparation) {
+        auto sep = std::make_shared<StageSeparation>(*s.nextSeparation);
+        if (sep->upper)
+            sep->upper = std::make_shared<const FlightSetup>(withWind(*sep->upper, wind));
+        if (sep->separated)
+            sep->separated = std::make_shared<const FlightSetup>(withWind(*sep->separated, wind));
+        s.nextSeparation = sep;
+    }
+    return s;
+}
+
+// Loft's landing point flown in the wind OpenRocket's stored flight met, for the drift flights
+// in a wind constant with altitude (the "Average" model: direction fixed, speed the stored
+// column's; the stored "Wind velocity" is the wind of each step, its integral over the descent
+// is the drift under the chute). The history is the stored speed over the set one, linear
+// between the stored points as OpenRocket's 20 Hz turbulence is between its samples (techdoc 4.1.2).
+void landingInStoredWind(const OrkFlight& f, const FlightSetup& setup, Flight& out)
+{
+    const OrkSeries& s = f.stored.series;
+    const double mean = f.design.conditions.get(LaunchConditions::WindSpeed);
+    if (!out.gated || !f.singleStage() || !std::isfinite(out.orEast) || !f.design.conditions.windLevels.empty()
+        || !(mean > 0) || s.column("Time") < 0 || s.column("Wind velocity") < 0)
+        return;
+    std::vector<double> time, factor;
+    for (size_t i = 0; i < s.rows.size(); ++i) {
+        const double t = s.at(i, "Time"), w = s.at(i, "Wind velocity");
+        if (std::isfinite(t) && std::isfinite(w) && (time.empty() || t > time.back())) {
+            time.push_back(t);
+            factor.push_back(w / mean);
+        }
+    }
+    if (time.empty())
+        return;
+    const FlightResult r = simulateFlight(withWind(setup, setup.wind.withSpeedHistory(time, factor)));
+    if (r.ok()) {
+        out.orWindEast = r.landingEast_m;
+        out.orWindNorth = r.landingNorth_m;
+    }
+}
+
 Flight fly(const QString& path, const QMap<QString, QString>& row)
 {
     Flight out;
@@ -363,6 +410,7 @@ Flight fly(const QString& path, const QMap<QString, QString>& row)
             out.east = r.landingEast_m;
             out.north = r.landingNorth_m;
             landingInMeanWind(f, out, w);
+            landingInStoredWind(f, setup, out);
             const size_t n = r.branches.size();
             for (size_t i = 0; i < n; ++i) {
                 Flight::Branch b{QString::fromStdString(r.branches[i].branchName), NAN, r.branches[i].apogee_m};
@@ -447,10 +495,12 @@ QString liftoffTable(const std::vector<Flight>& flights)
 }
 
 // Drift: the landing point's distance from the launch, for the single-stage held flights whose
-// stored series ends on the ground. Target: median |difference| of Loft's mean-wind drift at most
-// 3 %, over the flights whose stored drift is at least 5 % of their apogee (below that the
-// upwind travel of the ascent and the drift under the chute nearly cancel, and the distance is a
-// small difference of large numbers: Airstart timing 2-5, the HyperTEK files).
+// stored series ends on the ground. Target: median |difference| at most 3 % of Loft's drift in the
+// wind OpenRocket's flight met (its stored speed history: each OpenRocket flight is one random
+// draw of its turbulence, and the drift under the chute is the integral of that draw), over the
+// flights whose stored drift is at least 5 % of their apogee (below that the upwind travel of the
+// ascent and the drift under the chute nearly cancel, and the distance is a small difference of
+// large numbers: Airstart timing 2-5, the HyperTEK files).
 constexpr double kDriftMedian = 0.03, kDriftMinOfApogee = 0.05;
 
 double drift(double east, double north)
@@ -465,13 +515,12 @@ bool driftCompared(const Flight& f)
 
 bool driftJudged(const Flight& f)
 {
-    return driftCompared(f) && std::isfinite(f.meanWindEast) && drift(f.orEast, f.orNorth) >= kDriftMinOfApogee * f.orApogee;
+    return driftCompared(f) && std::isfinite(f.orWindEast) && drift(f.orEast, f.orNorth) >= kDriftMinOfApogee * f.orApogee;
 }
 
-// Reported, not held: the target is missed today (docs/validation.md says why).
-QString driftRow(const std::vector<Flight>& flights)
+QString driftRow(const std::vector<Flight>& flights, QStringList& failures)
 {
-    std::vector<double> d, asFlown;
+    std::vector<double> d, calm, asFlown;
     double worst = 0;
     QString worstName;
     int shorter = 0;
@@ -479,8 +528,9 @@ QString driftRow(const std::vector<Flight>& flights)
         if (!driftJudged(f))
             continue;
         const double dOr = drift(f.orEast, f.orNorth);
-        const double r = rel(drift(f.meanWindEast, f.meanWindNorth), dOr);
+        const double r = rel(drift(f.orWindEast, f.orWindNorth), dOr);
         d.push_back(std::abs(r));
+        calm.push_back(std::abs(rel(drift(f.meanWindEast, f.meanWindNorth), dOr)));
         asFlown.push_back(std::abs(rel(drift(f.east, f.north), dOr)));
         shorter += r < 0;
         if (std::abs(r) >= std::abs(worst)) {
@@ -489,11 +539,13 @@ QString driftRow(const std::vector<Flight>& flights)
         }
     }
     const double med = median(d);
-    return QString("| Drift (landing distance from the launch, mean wind) | median at most 3 % (single-stage flights "
-                   "drifting at least 5 % of their apogee) | %1 (as flown with turbulence seed 1: %2) | %3 (%4) | "
-                   "%5 of %6 shorter than OpenRocket's | %7 |\n")
-        .arg(QString::asprintf("%.2f %%", 100 * med), QString::asprintf("%.2f %%", 100 * median(asFlown)), pct(worst),
-             esc(worstName))
+    if (!(med <= kDriftMedian))
+        failures << QString("median |drift difference| %1 above 3 %").arg(pct(med));
+    return QString("| Drift (landing distance from the launch, in OpenRocket's stored wind) | median at most 3 % "
+                   "(single-stage flights drifting at least 5 % of their apogee) | %1 (mean wind: %2; as flown "
+                   "with turbulence seed 1: %3) | %4 (%5) | %6 of %7 shorter than OpenRocket's | %8 |\n")
+        .arg(QString::asprintf("%.2f %%", 100 * med), QString::asprintf("%.2f %%", 100 * median(calm)),
+             QString::asprintf("%.2f %%", 100 * median(asFlown)), pct(worst), esc(worstName))
         .arg(shorter)
         .arg(d.size())
         .arg(med <= kDriftMedian ? "yes" : "**no**");
@@ -506,19 +558,22 @@ QString driftTable(const std::vector<Flight>& flights)
                 "against Loft's ground hit, for the single-stage flights held to the targets; the drift is the "
                 "distance from the launch. *Loft* is the flight as flown (turbulence seed 1, the same gusts "
                 "for every flight); *mean wind* is Loft's flight again without turbulence (techdoc 4.1: the "
-                "turbulence has zero mean; OpenRocket's stored flight is one random draw of it).\n\n"
+                "turbulence has zero mean); *OR wind* is Loft's flight in the wind OpenRocket's flight met "
+                "(the speed its series stored at each step, one random draw of its turbulence), the one the "
+                "target judges.\n\n"
                 "| file | simulation | east OR | Loft | north OR | Loft | drift OR (m) | Loft | diff | mean wind | diff | "
-                "apogee diff | flight time diff | in target |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                "OR wind | diff | apogee diff | flight time diff | in target |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Flight& f : flights) {
         if (!driftCompared(f))
             continue;
         const double dOr = drift(f.orEast, f.orNorth), dLoft = drift(f.east, f.north);
-        const double dCalm = drift(f.meanWindEast, f.meanWindNorth);
+        const double dCalm = drift(f.meanWindEast, f.meanWindNorth), dOrWind = drift(f.orWindEast, f.orWindNorth);
         t += "| " + esc(f.file) + " | " + esc(f.sim) + " | " + num(f.orEast) + " | " + num(f.east) + " | "
              + num(f.orNorth) + " | " + num(f.north) + " | " + num(dOr) + " | " + num(dLoft) + " | "
-             + pct(rel(dLoft, dOr)) + " | " + num(dCalm) + " | " + pct(rel(dCalm, dOr)) + " | "
-             + pct(rel(f.apogee, f.orApogee)) + " | " + pct(rel(f.flightTime, f.orFlight)) + " | "
-             + (driftJudged(f) ? "yes" : "no") + " |\n";
+             + pct(rel(dLoft, dOr)) + " | " + num(dCalm) + " | " + pct(rel(dCalm, dOr)) + " | " + num(dOrWind)
+             + " | " + pct(rel(dOrWind, dOr)) + " | " + pct(rel(f.apogee, f.orApogee)) + " | "
+             + pct(rel(f.flightTime, f.orFlight)) + " | " + (driftJudged(f) ? "yes" : "no") + " |\n";
     }
     return t + "\n";
 }
@@ -644,7 +699,7 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
             worstDelayName = f.file + " / " + f.sim;
         }
     }
-    sum << liftoffRow(flights, failures) << driftRow(flights);
+    sum << liftoffRow(flights, failures) << driftRow(flights, failures);
     sum << "\nOptimum ejection delay (burnout to apogee, OpenRocket's `optimumdelay`): median |Loft − "
            "OpenRocket| "
         << QString::asprintf("%.2f s", median(delayDiffs)) << ", worst " << QString::asprintf("%+.2f s", worstDelay)
@@ -796,10 +851,14 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
         << "- **Skin friction**: where the *friction* columns differ, Loft's skin-friction model "
            "(techdoc 3.4.1, eq. 3.81–3.85, with its roughness and wetted areas) and OpenRocket's "
            "implementation differ for that rocket.\n"
-        << "- **Rail exit velocity**: Loft lets the rocket leave the rail when its aft rail guide "
-           "passes the top of the rail, where the guidance ends; OpenRocket counts the exit once the "
-           "rocket has moved one rod length. With guides ahead of the aft end Loft's rocket leaves "
-           "earlier and slower. This changes the rail exit speed, not the trajectory after it.\n"
+        << "- **Rail exit**: OpenRocket's launch rod guides the rocket until it has moved one rod length, "
+           "wherever its lugs or buttons sit: every stored flight clears the rod when its displacement "
+           "reaches the rod length (1.00-1.09 m on the 1 m rods, the last step's overshoot), *01.One-stage.ork*, "
+           "whose lug sits 0.35 m ahead of the aft end, included. Loft's own rule is the aft guide passing "
+           "the rail's top (seed-errata 7); the .ork reader sets OpenRocket's (`rail_exit` `travel`, "
+           "docs/design-format.md), and the .ork writer gives OpenRocket the aft-guide travel as its rod "
+           "length. Read with Loft's rule, *01.One-stage.ork* left the rod at 12.4 m/s instead of 16.1 m/s "
+           "and weathercocked 4.9 m farther upwind by its parachute's deployment (mean wind).\n"
         << "- **Maximum acceleration**: Loft evaluates the acceleration at every accepted step and "
            "at every point of the thrust curve (where short peaks sit), and agrees with OpenRocket "
            "to about 0.5 % where the launch mass agrees.\n"
@@ -821,15 +880,25 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
            "eq. 3.52 with the flight's cross-flow direction is not yet in Loft (the held flights' CP "
            "check leaves these two files out, their mass and CG are held).\n"
         << "- **Drift** (the *Landing point* table): both programs fly these files' average wind, constant "
-           "with altitude (OpenRocket's \"Average\" model, techdoc 4.1.2), with 10 % turbulence. Every Loft "
-           "flight draws the same turbulence (seed 1), every OpenRocket flight its own: the time average of "
-           "OpenRocket's stored wind is within 0.98-1.10 of the set speed, median 1.00, so Loft is compared "
-           "in the mean wind (its flight again without turbulence). Under the parachute both drift at the "
-           "wind speed. During the ascent Loft's rocket travels farther upwind (*A simple model rocket.ork* / "
-           "Simulation 4, as flown: 33.6 m at apogee against OpenRocket's 31.0 m); on *01.One-stage.ork* "
-           "half of that is the rail exit rule (Loft's rocket leaves the 1 m rod at 12.4 m/s, OpenRocket's "
-           "at 16.1 m/s; flown with OpenRocket's rule its drift differs by -3.5 % instead of -6.6 %), "
-           "elsewhere it is not explained yet.\n"
+           "with altitude (OpenRocket's \"Average\" model, techdoc 4.1.2), with 10 % turbulence, and the "
+           "target judges Loft in the wind OpenRocket's flight met. OpenRocket's stored *Wind velocity* is "
+           "the wind of each step: under the parachute its rocket moves by the integral of that column "
+           "(*A simple model rocket.ork* / Simulation 4 from 17.5 s to 81.4 s: 130.13 m against 130.11 m; "
+           "*01.One-stage.ork* / Simulation 1: 192.5 m against 193.0 m). Each stored flight is one draw of "
+           "the turbulence, and one draw is not the mean: over those descents the wind averaged 2.03 m/s for "
+           "the set 2 m/s, and in the half second after the rod, where the weathercocking is set, "
+           "*01.One-stage.ork*'s averaged 1.84 m/s, *A simple model rocket.ork*'s 2.18 m/s. Loft flies that "
+           "speed history (the column over the set speed, linear between the stored points), the direction "
+           "the set one. Under the parachute both programs drift at the wind speed, so what remains is "
+           "mostly the descent's length: a flight time shorter by the apogee's few tenths of a percent to "
+           "2 % (the drag and mass columns above) drifts that much less; taking that share out "
+           "(2 m/s times the difference of the descent times, measured in the mean wind) leaves a median "
+           "difference of about 1 % either way. The rest is the ascent's upwind travel (the weathercocking, within "
+           "a few metres either way) and the deployment transient: OpenRocket's descent steps are up to "
+           "0.21 s long (its stored time step), and from the same state at deployment an accurate "
+           "integration lands *A simple model rocket.ork* / Simulation 4 0.6 m short of OpenRocket's point. "
+           "*Dual parachute deployment.ork* / Simulation 6 flies 3 % longer than OpenRocket's and drifts "
+           "8.7 % farther.\n"
         << "- **Flights not held to the targets** differ by construction: the last column of their "
            "table says why.\n";
 
