@@ -897,8 +897,11 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
            "a few metres either way) and the deployment transient: OpenRocket's descent steps are up to "
            "0.21 s long (its stored time step), and from the same state at deployment an accurate "
            "integration lands *A simple model rocket.ork* / Simulation 4 0.6 m short of OpenRocket's point. "
-           "*Dual parachute deployment.ork* / Simulation 6 flies 3 % longer than OpenRocket's and drifts "
-           "8.7 % farther.\n"
+           "*Dual parachute deployment.ork* opens its main at 152.4 m; OpenRocket opens it at the first "
+           "descent step below that, 3.7 to 12.2 m lower on its six flights (143.9 m on Simulation 6, "
+           "steps of 0.5 s at 23 m/s under the drogue), Loft at 152.4 m (an event on the dense output), "
+           "so Loft's rocket hangs longer under the main: on Simulation 6 1.6 s, 3 % of the flight and "
+           "about 3 m of its 8.7 % longer drift.\n"
         << "- **Flights not held to the targets** differ by construction: the last column of their "
            "table says why.\n";
 
