@@ -149,16 +149,19 @@ void TestOrkMotors::unknownDigestOrDesignation()
 
 void TestOrkMotors::clusterIsNTimesOneMotor()
 {
-    // "Clustered motors.ork" mounts a 4-ring cluster of Estes A8 (22aec012) in simulation 1.
+    // "Clustered motors.ork" mounts a 4-ring cluster of Estes A8 (22aec012) in simulation 1. The
+    // flight's motor is one A8, flown once in each of the cluster's 4 tubes (the tube keeps its
+    // cluster_count; tests/core/files/test_ork_clusters.cpp checks the 4 copies' thrust and
+    // places): four burns of one motor, not one motor of four times the thrust.
     Warnings w;
     const OrkFlight f = readOrkFlight((kShared + "/openrocket/examples/Clustered motors.ork").toStdString(), "1", &w);
     QVERIFY(f.motor);
     QCOMPARE(f.burnCount, 4);
     const Motor one = referenceCurve("ES_A8_22aec012.eng");
-    LOFT_COMPARE_REL(f.motor->totalImpulse_ns(), 4 * trapezoidImpulse(one), 1e-9);
-    LOFT_COMPARE_REL(f.motor->massState(0).mass_kg, 4 * one.totalMass_kg, 1e-12);
-    LOFT_COMPARE_REL(f.motor->massState(10).mass_kg, 4 * (one.totalMass_kg - one.propellantMass_kg), 1e-9);
-    LOFT_COMPARE_REL(f.motor->thrust(0.2), 4 * one.thrust(0.2), 1e-12);
+    LOFT_COMPARE_REL(f.motor->totalImpulse_ns(), trapezoidImpulse(one), 1e-9);
+    LOFT_COMPARE_REL(f.motor->massState(0).mass_kg, one.totalMass_kg, 1e-12);
+    LOFT_COMPARE_REL(f.motor->massState(10).mass_kg, one.totalMass_kg - one.propellantMass_kg, 1e-9);
+    LOFT_COMPARE_REL(f.motor->thrust(0.2), one.thrust(0.2), 1e-12);
 }
 
 void TestOrkMotors::laterIgnitionsAddUp()

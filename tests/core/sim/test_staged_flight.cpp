@@ -270,12 +270,13 @@ private slots:
         addBoosters(*st.child(0), "Boosters A", a, 2);
         addBoosters(*st.child(0), "Boosters B", b, 2).mutableProps().set(PodSet::AngleOffsetP, M_PI / 2);
         FlightSetup s = dragFreeSetup(d, sustainer);
-        QCOMPARE(s.motors.size(), size_t(5));
+        QCOMPARE(s.motors.size(), size_t(3));  // each set's motor flies once, one copy per instance
+        QCOMPARE(s.motors[1].copies() + s.motors[2].copies(), 4);
         QVERIFY(s.nextSeparation);
         QCOMPARE(s.nextSeparation->stage, std::string("Boosters A"));
         QCOMPARE(s.nextSeparation->time_s, tb);
         const FlightSetup& afterA = *s.nextSeparation->upper;
-        QCOMPARE(afterA.motors.size(), size_t(3));
+        QCOMPARE(afterA.motors.size(), size_t(2));
         QVERIFY(afterA.nextSeparation);
         QCOMPARE(afterA.nextSeparation->stage, std::string("Boosters B"));
         QCOMPARE(afterA.nextSeparation->time_s, 2 * tb);
@@ -306,7 +307,7 @@ private slots:
         LOFT_COMPARE_REL(sepA->velocity_mps, p1.v, 1e-6);
         LOFT_COMPARE_REL(sepB->time_s, 2 * tb, 1e-9);
         LOFT_COMPARE_REL(sepB->velocity_mps, p2.v, 1e-6);
-        lastBurnoutIs(r, 4, 3 * tb, p3.v);  // A's two, B's two, then the sustainer's
+        lastBurnoutIs(r, 2, 3 * tb, p3.v);  // A's, B's (one event per set), then the sustainer's
         LOFT_COMPARE_REL(ba->apogee_m, coastTop(p1), 1e-6);
         LOFT_COMPARE_REL(bb->apogee_m, coastTop(p2), 1e-6);
     }
@@ -352,7 +353,7 @@ private slots:
         const Phase p2 = powered(p1, stack.massAt(tb).mass_kg, mdot, ve, tb);
         const Phase p3 = powered(p2, top.massAt(2 * tb).mass_kg, mdot, ve, tb);
         LOFT_COMPARE_REL(findEvent(r, "separation", 0)->velocity_mps, p1.v, 1e-6);
-        lastBurnoutIs(r, 3, 3 * tb, p3.v);  // the strap-ons' two, the booster's, the sustainer's
+        lastBurnoutIs(r, 2, 3 * tb, p3.v);  // the strap-ons' (one event for the set), the booster's, the sustainer's
         LOFT_COMPARE_REL(straps->apogee_m, coastTop(p1), 1e-6);
         LOFT_COMPARE_REL(bs->apogee_m, coastTop(p2), 1e-6);
     }
