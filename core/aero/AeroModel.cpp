@@ -45,6 +45,8 @@ AeroModel::AeroModel(const RocketGeometry& g, double nozzleRadius)
             fr[FinRollForcing] = f.rollForcing(m);
         }
     }
+    for (const FinAero& f : fins)
+        hasRollDependent_ = hasRollDependent_ || f.rollDependent();
     for (const auto& fg : buildUp_.frictionGroups())
         rough_.push_back({fg.area, friction::roughLimit(fg.roughnessRatio),
                           friction::roughCriticalRe(fg.roughnessRatio)});
@@ -84,10 +86,20 @@ AeroCoefficients AeroModel::evaluate(const FlightCondition& c) const
     double clf = 0, cld = 0;
     const double rollW = speed > 0 ? std::abs(c.rollRate_radps) / speed : 0.0;
     const auto& fins = buildUp_.fins();
+    // Eq. 3.52 at the cross flow's direction for sets of 1 or 2 fins; the others (and all sets
+    // without a direction) keep the roll average already in the table, untouched.
+    const bool atDirection = hasRollDependent_ && std::isfinite(c.crossFlowAngle_rad);
+    const double cos2 = atDirection ? std::cos(2 * c.crossFlowAngle_rad) : 1.0;
+    const double sin2 = atDirection ? std::sin(2 * c.crossFlowAngle_rad) : 0.0;
     for (size_t j = 0; j < fins.size(); ++j) {
         const int base = CommonColumns + FinColumns * static_cast<int>(j);
-        const double lin = at(base + FinCnLinear);
-        const double cub = at(base + FinCnCubic);
+        double lin = at(base + FinCnLinear);
+        double cub = at(base + FinCnCubic);
+        if (atDirection && fins[j].rollDependent()) {
+            const double roll = fins[j].rollFactor2(cos2, sin2);
+            lin *= roll;
+            cub *= roll;
+        }
         const double cp = at(base + FinCp);
         const double cnj = (lin + cub * as * as) * as;
         cn += cnj;

@@ -24,6 +24,10 @@ struct FlightCondition {
     double kinematicViscosity = 1.46e-5; // m^2/s
     bool motorBurning = false;  // exhaust fills the base: base area minus the nozzle area
     double rollRate_radps = 0;  // about the long axis
+    // Direction of the cross flow about the axis in the fins' angle convention (from the body's
+    // y axis towards z, as FinAero::rollFactor and computeStability's crossFlowAngle): sets of 1
+    // or 2 fins take eq. 3.52 at it. NaN (the default): their roll average, N/2.
+    double crossFlowAngle_rad = AeroBuildUp::kRollAveraged;
     double pitchRate_radps = 0; // magnitude of the transverse angular rate (pitch/yaw combined)
     double cg_m = -1;           // CG from the nose tip, for the pitch damping arms; < 0: half the length
     double pitchDampingFactor = -1; // >= 0: AeroModel::pitchDampingFactor(cg_m), from a caller that keeps
@@ -63,6 +67,9 @@ public:
 
     // Per body segment and fin set (computed directly, not from the tables).
     std::vector<ComponentAero> contributions(double mach, double alpha_rad) const;
+    // Whether any fin set's normal force depends on the cross flow's direction (1 or 2 fins):
+    // a caller computes FlightCondition::crossFlowAngle_rad only then.
+    bool hasRollDependentFins() const { return hasRollDependent_; }
 
     const RocketGeometry& geometry() const { return geometry_; }
     const AeroBuildUp& buildUp() const { return buildUp_; }
@@ -74,6 +81,7 @@ private:
     int rows_ = 0, stride_ = 0;
     std::vector<double> table_;  // row per Mach step: drag parts, then per fin set
     double liftCentroid_ = 0;
+    bool hasRollDependent_ = false;
     struct RoughGroup {
         double area, roughCf, roughCritRe;
     };

@@ -113,6 +113,8 @@ FinAero::FinAero(const FinGeometry& f, double refArea, double refLength, int int
       rotation_(std::isfinite(f.rotation_rad) ? f.rotation_rad : 0.0), section_(f.crossSection),
       sectionSlope_(f.liftSlope_perRad > 0 ? f.liftSlope_perRad : 2 * M_PI), slopeTable_(f.liftSlopeByMach)
 {
+    cos2Rotation_ = std::cos(2 * rotation_);
+    sin2Rotation_ = std::sin(2 * rotation_);
     const FinPlanform& pf = f.planform;
     span_ = pf.span_m;
     area_ = pf.area_m2;
@@ -309,14 +311,11 @@ double FinAero::rollFactor(double theta) const
 {
     // Techdoc eq. 3.52-3.53: fin k at angle Lambda_k = theta - phi_k to the cross flow gives
     // sin^2(Lambda_k) of a fin's normal force; evenly spaced N >= 3 fins sum to N/2 at any theta.
-    if (count_ < 1 || count_ > 2 || !std::isfinite(theta))
+    // One fin: sin^2(theta - phi) / (1/2); two at phi and phi + pi: 2 sin^2(theta - phi) / 1;
+    // both 1 - cos 2(theta - phi) (rollFactor2).
+    if (!rollDependent() || !std::isfinite(theta))
         return 1.0;
-    double sum = 0;
-    for (int k = 0; k < count_; ++k) {
-        const double s = std::sin(theta - rotation_ - 2 * M_PI * k / count_);
-        sum += s * s;
-    }
-    return sum / (0.5 * count_);
+    return rollFactor2(std::cos(2 * theta), std::sin(2 * theta));
 }
 
 double FinAero::cn(double mach, double alpha) const

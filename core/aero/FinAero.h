@@ -68,6 +68,15 @@ public:
     // flow measured the same way (OpenRocket's FlightConditions theta, its fin instances' x
     // rotation). 1 for N >= 3 (the sum is N/2 at any theta) and for a NaN theta (the average).
     double rollFactor(double crossFlowAngle_rad) const;
+    // True for the sets whose normal force depends on the cross flow's direction (1 or 2 fins).
+    bool rollDependent() const { return count_ == 1 || count_ == 2; }
+    // rollFactor for a roll-dependent set from cos 2 theta and sin 2 theta, without trigonometry:
+    // for one fin 2 sin^2(theta - phi), for two opposite fins the same, = 1 - cos 2(theta - phi).
+    // For the flight's hot path (AeroModel::evaluate), which gets the two from the cross flow.
+    double rollFactor2(double cos2Theta, double sin2Theta) const
+    {
+        return 1.0 - (cos2Theta * cos2Rotation_ + sin2Theta * sin2Rotation_);
+    }
     // CN_alpha of the set at angle of attack alpha (stall-clamped), per rad.
     double cnAlpha(double mach, double alpha_rad) const;
     // Normal force coefficient of the set at alpha.
@@ -108,6 +117,7 @@ private:
     bool active_ = false;
     double refArea_ = 1, refLength_ = 1;
     double xRoot_ = 0, bodyRadius_ = 0, thickness_ = 0, cant_ = 0, rotation_ = 0;
+    double cos2Rotation_ = 1, sin2Rotation_ = 0;  // of 2 x rotation_, for rollFactor2
     FinCrossSection section_ = FinCrossSection::Square;
     double sectionSlope_ = 2 * M_PI;  // 2D lift-curve slope at low speed, per rad
     std::vector<std::pair<double, double>> slopeTable_;  // (Mach, per rad); replaces sectionSlope_

@@ -204,6 +204,13 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
             dampingFactor_ = s_.aero->pitchDampingFactor(m.cg_m);
         }
         fc.pitchDampingFactor = dampingFactor_;
+        // The cross flow's direction in the body frame (the quaternion rolls the fins with the
+        // body), from the body's y axis towards z as the fins' angles are; only for rockets with
+        // sets of 1 or 2 fins, whose normal force depends on it. Its sense does not count (eq. 3.52).
+        const Vec3 cross = vRel - vRel.dot(axis) * axis;
+        const double crossNorm = cross.norm();
+        if (s_.aero->hasRollDependentFins() && crossNorm > 1e-9 * V)
+            fc.crossFlowAngle_rad = std::atan2(cross.dot(R.col(2)), cross.dot(R.col(1)));
         const AeroCoefficients ac = s_.aero->evaluate(fc);
         const double qA = 0.5 * air.density_kgm3 * V * V * s_.geometry.referenceArea_m2();
         const double refLen = s_.geometry.referenceLength_m();
@@ -215,9 +222,7 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         const Vec3 axial = -qA * ca * (cosA >= 0 ? 1.0 : -1.0) * axis;
         // Normal force along the cross-flow, with a UNIT direction: C_N already carries the
         // angle of attack (seed-errata 2).
-        const Vec3 cross = vRel - vRel.dot(axis) * axis;
         Vec3 normal = Vec3::Zero();
-        const double crossNorm = cross.norm();
         if (crossNorm > 1e-9 * V)
             normal = -qA * cn * cross / crossNorm;
         force += axial + normal;

@@ -5,6 +5,7 @@
 #include "AeroTestRockets.h"
 #include "NearCompare.h"
 #include "aero/AeroBuildUp.h"
+#include "aero/AeroModel.h"
 
 #include <QtTest>
 #include <cmath>
@@ -85,6 +86,41 @@ private slots:
         LOFT_COMPARE_ABS(finCnAlpha(g, 0.0), 2 * cna1 * 1.5, 1e-9);
         LOFT_COMPARE_ABS(finCnAlpha(g, AeroBuildUp::kRollAveraged), cna1 * 1.5, 1e-9);
         LOFT_COMPARE_ABS(finCnAlpha(g, 90 * kDeg), 0.0, 1e-12);
+    }
+
+    // The flight's model (AeroModel::evaluate, from its Mach tables) at M = 0 and alpha = 5 deg
+    // (below the fin stall clamp; no cubic fin term subsonic): the pair at 90 and 270 deg gives
+    // 2 x one fin's normal force, 2 x 1.5 x 0.853349 x alpha, for a cross flow at 0 (square on)
+    // and 0 x at 90 deg (edge on: the bodies' normal force alone, that of the same rocket
+    // without fins); no direction gives the roll average, 1 x.
+    void flightModelTwoFinSetByHand()
+    {
+        const double alpha = 5 * kDeg, oneFin = 1.5 * singleFinHand() * alpha;
+        const AeroModel model(finnedRocket(2, 90 * kDeg));
+        const AeroModel bare(assemble({noseSegment(NoseShape::Conical, 0, 0.3, 0.05), tubeSegment(0.3, 1.0, 0.05)}, {}));
+        auto cn = [&](const AeroModel& m, double crossFlow) {
+            FlightCondition c;
+            c.mach = 0;
+            c.alpha_rad = alpha;
+            c.crossFlowAngle_rad = crossFlow;
+            return m.evaluate(c).cn;
+        };
+        const double body = cn(bare, AeroBuildUp::kRollAveraged);
+        QVERIFY(body > 0);
+        LOFT_COMPARE_ABS(cn(model, 0.0) - body, 2 * oneFin, 1e-9);
+        LOFT_COMPARE_ABS(cn(model, 90 * kDeg) - body, 0.0, 1e-12);
+        LOFT_COMPARE_ABS(cn(model, 180 * kDeg) - body, 2 * oneFin, 1e-9);  // the sense does not count
+        LOFT_COMPARE_ABS(cn(model, AeroBuildUp::kRollAveraged) - body, oneFin, 1e-9);
+        // The same pair turned by 90 deg (at 0 and 180 deg) swaps them.
+        const AeroModel turned(finnedRocket(2, 0.0));
+        LOFT_COMPARE_ABS(cn(turned, 90 * kDeg) - body, 2 * oneFin, 1e-9);
+        LOFT_COMPARE_ABS(cn(turned, 0.0) - body, 0.0, 1e-12);
+        QVERIFY(model.hasRollDependentFins());
+        // Three fins: the direction changes nothing (factor 1, N/2 at any angle), bit for bit.
+        const AeroModel three(finnedRocket(3, 0.0));
+        QVERIFY(!three.hasRollDependentFins());
+        QCOMPARE(cn(three, 0.0), cn(three, AeroBuildUp::kRollAveraged));
+        QCOMPARE(cn(three, 37 * kDeg), cn(three, AeroBuildUp::kRollAveraged));
     }
 
     // A pod instance turns its fins with it (OpenRocket: a fin instance's x rotation is its
