@@ -64,7 +64,15 @@ void FlightDynamics::airAndWind(double z, double t, AirState& air, Vec3& wind) c
 FlightState FlightDynamics::initialState() const
 {
     FlightState y = FlightState::Zero();
-    const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitX(), rail_);
+    Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitX(), rail_);
+    // The roll on the rail matters only to sets of 1 or 2 fins (eq. 3.52 at the cross flow's
+    // direction in the body frame). They start as OpenRocket's rocket does, whose orientation on a
+    // vertical rod is the identity (its lateral axes along the world's x and y): the fins' zero,
+    // the body y axis, along world x (east), body z along world y. FromTwoVectors alone puts body
+    // y along world y, 90 deg away (their sin^2 swapped). Other rockets keep today's start, bit
+    // for bit: their forces do not depend on the roll.
+    if (s_.aero->hasRollDependentFins())
+        q = q * Eigen::Quaterniond(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()));
     y[state::Quaternion] = q.w();
     y[state::Quaternion + 1] = q.x();
     y[state::Quaternion + 2] = q.y();

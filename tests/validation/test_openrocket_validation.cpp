@@ -120,8 +120,11 @@ const std::set<std::pair<QString, QString>> kHeld = {
     {"Pods--powered with recovery deployment.ork", "Sustainer Only [Turn Off Booster]"},
     {"Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]"},
     {"Pods--powered with recovery deployment.ork", "Powered Pods with Recovery Devices"},  // no longer tumbles
+    // Since sets of 1 or 2 fins take eq. 3.52 at the flight's cross-flow direction, rolled as
+    // OpenRocket's rocket starts (the sustainer's strakes).
+    {"Pods--powered with recovery deployment.ork", "Unpowered Pods"},
 };
-constexpr int kHeldCount = 57;
+constexpr int kHeldCount = 58;
 
 // Flights Loft flies completely that are still not held, and why (shown in their table).
 const std::map<std::pair<QString, QString>, QString> kNotHeldWhy = {

@@ -100,6 +100,23 @@ private slots:
         // And the rolled body rolled back: at roll 90 deg a cross flow at 90 deg meets the pair square on.
         LOFT_COMPARE_ABS(flightAt(s, 90 * kDeg, 90 * kDeg).cp_m, square.cp_m, 1e-9);
     }
+
+    // On a vertical rail a rocket with a fin pair starts as OpenRocket's does (identity
+    // orientation): body x up, the fins' zero (body y) east (world x), body z north (world y).
+    void startsRolledAsOpenRocket()
+    {
+        Design d = twoFinRocket();
+        d.conditions.props.set(LaunchConditions::RailAngle, 0.0);
+        const Motor m = test::constantThrustMotor(300, 2, 0.2, 0.4);
+        const FlightSetup s = makeFlightSetup(resolveDesign(d, &m));
+        const FlightState y = FlightDynamics(s).initialState();
+        const Eigen::Quaterniond q(y[state::Quaternion], y[state::Quaternion + 1], y[state::Quaternion + 2],
+                                   y[state::Quaternion + 3]);
+        const Eigen::Matrix3d R = q.toRotationMatrix();
+        QVERIFY((R.col(0) - Eigen::Vector3d::UnitZ()).norm() < 1e-12);
+        QVERIFY((R.col(1) - Eigen::Vector3d::UnitX()).norm() < 1e-12);
+        QVERIFY((R.col(2) - Eigen::Vector3d::UnitY()).norm() < 1e-12);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestFlightFinRoll)
