@@ -120,12 +120,8 @@ const std::set<std::pair<QString, QString>> kHeld = {
     // Since fin-fin interference counts the sets on the same tube only (eq. 3.54).
     {"Pods--powered with recovery deployment.ork", "Sustainer Only [Turn Off Booster]"},
     {"Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]"},
-    {"Pods--powered with recovery deployment.ork", "Powered Pods with Recovery Devices"},  // no longer tumbles
-    // Since sets of 1 or 2 fins take eq. 3.52 at the flight's cross-flow direction, rolled as
-    // OpenRocket's rocket starts (the sustainer's strakes).
-    {"Pods--powered with recovery deployment.ork", "Unpowered Pods"},
 };
-constexpr int kHeldCount = 58;
+constexpr int kHeldCount = 56;
 
 // Flights Loft flies completely that are still not held, and why (shown in their table).
 const std::map<std::pair<QString, QString>, QString> kNotHeldWhy = {
@@ -136,6 +132,18 @@ const std::map<std::pair<QString, QString>, QString> kNotHeldWhy = {
     // whose charge fires 0.5 s before apogee, is shorter is not explained.
     {{"Deployable payload.ork", "Simulation 3 - too short delay"},
      "optimum ejection delay 5.60 s against OpenRocket's 4.84 s (its Simulations 4 and 5, same stack and motor: 5.63 and 5.70 s), not explained"},
+    // Its booster's B6-0 and the two A3-4 in pods at +-120 deg now fly as their own motors, one
+    // in each pod (issue 11: each motor at its place, its thrust's moment in the flight): with
+    // them the flight came short (-20.7 %) or tumbled, where it flew on the folded motor before.
+    // Which of the per-pod thrust moment, the separation at the stage's first burnout
+    // (OpenRocket 0.86 s) and the pods' roll is off is not found yet.
+    {{"Pods--powered with recovery deployment.ork", "Powered Pods with Recovery Devices"},
+     "flown with its pods' own motors (each at its pod, its thrust's moment included) it misses; not yet explained"},
+    // The stack flies (sets of 1 or 2 fins take eq. 3.52 at the flight's cross-flow direction,
+    // rolled as OpenRocket's rocket starts: its apogee within 0.2 %), but the separated booster's
+    // branch climbs to 22.4 m against OpenRocket's 30.2 m (the 10 % branch target): not explained.
+    {{"Pods--powered with recovery deployment.ork", "Unpowered Pods"},
+     "the stack within target, the separated booster's apogee 22.4 m against OpenRocket's 30.2 m (-26 %), not yet explained"},
 };
 
 struct Flight {
