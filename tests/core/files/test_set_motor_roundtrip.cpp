@@ -87,13 +87,14 @@ void checkRoundTrip(const char* file, const char* simulation, const char* setEle
     // Not bit for bit: a staged design without set motors differs after the same round trip
     // (Two stage high power rocket.ork, measured: apogee 6e-7, flight time 8e-7). Since the
     // merges of 2026-12-17 the bodies holding sets of 1 or 2 fins (whose normal force now
-    // depends on the roll: perhaps an angle the .loft does not keep) fly differently read
-    // back: Parallel booster identical to 1e-11 up to
-    // the separation, then apogee 1123.889 against 1123.979 m (8e-5), flight time 224.833
-    // against 224.856 s (1.0e-3), the booster's branch apogee 346.280 against 346.224 m
-    // (1.6e-4); the pods' flight apogee 1.5e-6, flight time 13.858 against 13.842 s (1.1e-3).
-    // The cause is not found yet (said in the closing note of 2026-12-17), so these bounds are
-    // 2e-3, not the 1e-6 and 1e-4 they were.
+    // depends on the roll) fly more differently read back: Parallel booster to 2e-12 up to the
+    // separation, then apogee 1123.889 against 1123.979 m (8e-5), flight time 224.833 against
+    // 224.856 s (1.0e-3), the booster's branch apogee 346.280 against 346.224 m (1.6e-4); the
+    // pods' flight apogee 1.5e-6, flight time 13.858 against 13.842 s (1.1e-3). The two
+    // set-ups after the separation give the same mass, thrust, wind and aerodynamic
+    // coefficients to 12 digits, so this looks like a flight that amplifies last-bit
+    // differences, not a datum the .loft loses; not proven, so the bounds are 2e-3, not the
+    // 1e-6 and 1e-4 they were (said in the closing note of 2026-12-17).
     LOFT_COMPARE_REL(b.apogee_m, a.apogee_m, 2e-3);
     LOFT_COMPARE_REL(b.flightTime_s, a.flightTime_s, 2e-3);
     QCOMPARE(b.events.size(), a.events.size());
