@@ -107,7 +107,8 @@ Design::Design() : rocket(std::make_unique<Rocket>())
 
 Design::Design(const Design& o)
     : rocket(o.rocket ? o.rocket->cloneRocket() : std::make_unique<Rocket>()),
-      motorRef(o.motorRef), motor(o.motor), motorSettings(o.motorSettings), conditions(o.conditions), options(o.options),
+      motorRef(o.motorRef), motor(o.motor), motorSettings(o.motorSettings),
+      configuration(o.configuration), configurations(o.configurations), conditions(o.conditions), options(o.options),
       dispersion(o.dispersion), sourcePath(o.sourcePath), simulations(o.simulations),
       activeSimulation(o.activeSimulation)
 {

@@ -106,6 +106,7 @@ struct SimulationCase {
     std::string motorRef;
     MotorSettings motorSettings;
     std::shared_ptr<const Motor> motor;  // as Design::motor (not written to .loft files)
+    std::string configuration;           // as Design::configuration
     LaunchConditions conditions;
     SimulationOptions options;
     StoredFlightResults openRocket;
@@ -141,6 +142,11 @@ struct Design {
     // The design's own numbers for the motor (masses, dimensions, CGs, grains, thrust reshaping,
     // propellant-mass curve), applied on top of the motor's file; see MotorSettings.h.
     MotorSettings motorSettings;
+    // The named motor configuration the design flies (model/MotorConfiguration.h; what the
+    // simulations list switches, as the motor); empty: the design as built.
+    std::string configuration;
+    // The design's named motor configurations, in the order the user made them.
+    std::vector<MotorConfiguration> configurations;
     LaunchConditions conditions;
     SimulationOptions options;
     DispersionSettings dispersion;

@@ -22,8 +22,10 @@
 // and it flies on as a body of its own with its own recovery devices (sim/FlightSetup.cpp).
 #include "model/ClusterPattern.h"
 #include "model/Component.h"
+#include "model/MotorConfiguration.h"
 #include "model/MotorSettings.h"
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -55,6 +57,9 @@ public:
     MotorSettings motorSettings;
     std::shared_ptr<const Motor> motor;
     bool hasMotor() const { return motor || !motorRef.empty(); }
+    // Its motor in each named configuration that gives it one (model/MotorConfiguration.h), by
+    // configuration name; a configuration without an entry flies the fields above.
+    std::map<std::string, MountMotor> configurationMotors;
 
 protected:
     PodSet(ComponentType t, const std::vector<PropertySpec>* specs);
@@ -65,6 +70,7 @@ protected:
         motorRef = p.motorRef;
         motorSettings = p.motorSettings;
         motor = p.motor;
+        configurationMotors = p.configurationMotors;
     }
 };
 

@@ -86,6 +86,7 @@ void Stage::copyExtraFrom(const Component& o)
     motorRef = s.motorRef;
     motorSettings = s.motorSettings;
     motor = s.motor;
+    configurationMotors = s.configurationMotors;
 }
 
 double Stage::length() const

@@ -3,9 +3,12 @@
 // inertia of everything below them: flyers weigh and balance the built rocket, and those
 // measured numbers should win over the computed ones (RocketPy takes exactly these).
 #include "model/Component.h"
+#include "model/MotorConfiguration.h"
 #include "model/MotorSettings.h"
+#include "model/StagingEvents.h"
 
 #include <functional>
+#include <map>
 #include <memory>
 
 namespace loft {
@@ -27,11 +30,6 @@ protected:
     AssemblyOverrides(ComponentType t, const std::vector<PropertySpec>* specs, std::string name);
 };
 
-// What lights a stage's motor (OpenRocket's ignition events). Automatic: at launch for the
-// aft-most stage, at the ejection charge of the stage below for any other.
-enum class IgnitionEvent { Automatic = 0, Launch, LowerBurnout, LowerEjection, Never };
-// What separates a stage from the stage above it (each stage but the uppermost).
-enum class SeparationEvent { Ejection = 0, Burnout, UpperIgnition, Launch, Never };
 
 // A stage: its parts, and how it fires and separates. The rocket's stages are its children, fore
 // (uppermost, the sustainer) to aft. The motor of the aft-most stage, the first to burn, is the
@@ -66,6 +64,9 @@ public:
     std::string motorRef;
     MotorSettings motorSettings;
     std::shared_ptr<const Motor> motor;
+    // Its motor in each named configuration that gives it one (model/MotorConfiguration.h), by
+    // configuration name; a configuration without an entry flies the fields above.
+    std::map<std::string, MountMotor> configurationMotors;
 
 protected:
     std::unique_ptr<Component> cloneSelf() const override { return std::make_unique<Stage>(); }

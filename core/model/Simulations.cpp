@@ -13,6 +13,7 @@ void copySettings(To& into, const From& from)
     into.motorRef = from.motorRef;
     into.motorSettings = from.motorSettings;
     into.motor = from.motor;
+    into.configuration = from.configuration;
     into.conditions = from.conditions;
     into.options = from.options;
 }

@@ -1,5 +1,7 @@
 #include "sim/ResolvedDesign.h"
 
+#include "model/MotorConfigurations.h"
+
 #include "model/PodSet.h"
 #include "motor/ResolveMotor.h"
 #include "sim/MotorSetup.h"
@@ -126,7 +128,11 @@ DesignReferences readReferences(const Design& design, const Motor* motor, Warnin
 ResolvedDesign resolveDesign(const Design& design, const Motor* motor, Warnings* warnings)
 {
     try {
-        return {design, std::make_shared<const DesignReferences>(readReferences(design, motor, warnings))};
+        // The rocket that flies: the design's motor configuration applied (its stages switched
+        // off removed, its mounts' motors in place), so that every reference read is its own.
+        Design flown = configuredDesign(design);
+        auto refs = std::make_shared<const DesignReferences>(readReferences(flown, motor, warnings));
+        return {std::move(flown), std::move(refs)};
     } catch (const InputError& e) {
         throw e.inFile(design.sourcePath);
     }

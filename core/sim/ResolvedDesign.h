@@ -58,7 +58,7 @@ struct DesignReferences {
 };
 
 struct ResolvedDesign {
-    Design design;
+    Design design;  // the design as it flies: its motor configuration applied (configuredDesign)
     std::shared_ptr<const DesignReferences> refs;  // immutable, shared between copies
 
     // `d` with these references: for a version of the design that names the same files (a
@@ -66,7 +66,8 @@ struct ResolvedDesign {
     ResolvedDesign withDesign(Design d) const { return {std::move(d), refs}; }
 };
 
-// Reads every reference of `design`. `motor`, when given, replaces the design's motor as it is
+// Reads every reference of the rocket `design` flies: its motor configuration applied first
+// (model/MotorConfigurations.h configuredDesign; an unknown configuration is an InputError). `motor`, when given, replaces the design's motor as it is
 // (the design's motor settings apply to the motor the design names, not to one passed in).
 // Warnings of the table readers go to `warnings`. Throws InputError.
 ResolvedDesign resolveDesign(const Design& design, const Motor* motor = nullptr,

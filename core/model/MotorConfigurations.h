@@ -1,0 +1,37 @@
+#pragma once
+// Working with a design's named motor configurations (model/MotorConfiguration.h): finding one,
+// the design a configuration flies, renaming and removing one across every mount. The one place
+// that turns a configuration into the rocket that flies.
+#include "model/Design.h"
+
+#include <string>
+
+namespace loft {
+
+// The configuration named `name` in `d`; null if none (an empty name is "as built": null).
+const MotorConfiguration* findConfiguration(const Design& d, const std::string& name);
+
+// The design Design::configuration flies: a copy of `d` in which
+//  - every stage the configuration switches off is removed (with everything in it), so the
+//    aft-most remaining stage is the one the simulation's motor (Design::motorRef ...) burns in;
+//  - every stage and pod/booster set that holds an entry for the configuration carries that
+//    motor: its motorRef, motorSettings and motor replaced, and for a stage its motor_delay,
+//    motor_plugged, ignition_event and ignition_delay, for a booster set its motor_delay and
+//    motor_plugged;
+//  - no mount holds configuration entries any more and Design::configuration is empty (the copy
+//    is "as built"), Design::configurations is kept.
+// `d` with no configuration (empty name) is returned as it is. Throws InputError (field
+// "configuration") when the name is not one of d.configurations, or when it switches off every
+// stage.
+Design configuredDesign(const Design& d);
+
+// Renames configuration `from` to `to` everywhere (the list, every mount's entries, every
+// simulation that flies it). Returns false (and changes nothing) if `from` does not exist or `to`
+// is empty or already taken.
+bool renameConfiguration(Design& d, const std::string& from, const std::string& to);
+
+// Removes configuration `name` and every mount's entry for it; simulations that flew it fly the
+// design as built. Returns false if there is none of that name.
+bool removeConfiguration(Design& d, const std::string& name);
+
+} // namespace loft
