@@ -1,6 +1,7 @@
 #include "io/LoftComponents.h"
 
 #include "util/LoftNumbers.h"
+#include "io/LoftConfigurations.h"
 #include "io/LoftMotor.h"
 #include "io/LoftProperties.h"
 #include "model/BodyTube.h"
@@ -161,6 +162,7 @@ void writeLoftComponent(pugi::xml_node parent, const Component& c)
         if (!set.motorRef.empty() || !set.motorSettings.empty())
             writeLoftMotor(e, set.motorRef, set.motorSettings);
     }
+    writeLoftMountMotors(e, c);
     if (c.type() == ComponentType::FreeformFinSet)
         writePointList(e, kFinPoints, static_cast<const FreeformFinSet&>(c).planformPoints());
     if (const auto* f = dynamic_cast<const FinSet*>(&c); f && !f->liftSlopeTable().empty())
@@ -221,6 +223,8 @@ std::unique_ptr<Component> readLoftComponent(const LoftXmlContext& ctx, const pu
             (name == "designer" ? r.designer : r.comment) = ch.child_value();
             continue;
         }
+        if (name == "motor" && readLoftMountMotor(ctx, ch, *c, owner))
+            continue;  // a named configuration's motor (io/LoftConfigurations.h)
         if (type == ComponentType::Stage && name == "motor") {
             auto& st = static_cast<Stage&>(*c);
             if (!st.motorRef.empty() || !st.motorSettings.empty())

@@ -4,7 +4,9 @@
 // of each density property: material="..." for "density", line_material="..." for a parachute's
 // "line_density" (the rule: the key with "density" replaced by "material");
 // inside it, first its properties (io/LoftProperties.h, all of them, in spec order), then the
-// type's extra data (rocket: <designer>, <comment>; free-form fins: <points>), then its child
+// type's extra data (rocket: <designer>, <comment>; a stage's and a pod or booster set's own
+// <motor> and its entries for named motor configurations, io/LoftConfigurations.h; free-form
+// fins: <points>), then its child
 // components directly, in order. Reading accepts properties, extras and children in any order;
 // child order is kept.
 //

@@ -1,6 +1,7 @@
 #include "io/LoftFile.h"
 
 #include "io/LoftComponents.h"
+#include "io/LoftConfigurations.h"
 #include "io/LoftMotor.h"
 #include "util/LoftNumbers.h"
 #include "io/LoftProperties.h"
@@ -266,6 +267,8 @@ void writeSimulations(pugi::xml_node root, const Design& d)
         pugi::xml_node e = list.append_child("case");
         e.append_attribute("name") = c.name.c_str();
         if (static_cast<int>(i) != d.activeSimulation) {
+            if (!c.configuration.empty())
+                e.append_attribute("configuration") = c.configuration.c_str();
             writeLoftMotor(e, c.motorRef, c.motorSettings);
             writeConditions(e, c.conditions);
             writeOptions(e, c.options);
@@ -338,7 +341,7 @@ void readStoredResults(const LoftXmlContext& ctx, const pugi::xml_node& e, Store
 void readSimulations(const LoftXmlContext& ctx, const pugi::xml_node& list, Design& d)
 {
     static const char* const listKnown[] = {"active", nullptr};
-    static const char* const caseKnown[] = {"name", nullptr};
+    static const char* const caseKnown[] = {"name", "configuration", nullptr};
     ctx.warnUnknownAttributes(list, "simulations", listKnown);
     d.simulations.clear();
     std::vector<pugi::xml_node> cases;
@@ -373,6 +376,12 @@ void readSimulations(const LoftXmlContext& ctx, const pugi::xml_node& list, Desi
             if (other.name == c.name)
                 ctx.fail(e, owner + "/name", "the name '" + c.name + "' is given twice");
         const bool isActive = static_cast<int>(i) == d.activeSimulation;
+        if (isActive && e.attribute("configuration"))
+            ctx.warn(e, owner + "/configuration",
+                     "the active case flies the design's own configuration (<configurations "
+                     "active>); this one is ignored");
+        else
+            c.configuration = readLoftConfigurationName(ctx, e, "configuration", owner + "/configuration");
         for (const pugi::xml_node& x : e.children()) {
             if (x.type() != pugi::node_element)
                 continue;
@@ -424,6 +433,7 @@ std::string serializeLoft(const Design& d)
     if (d.rocket)
         writeLoftComponent(root, *d.rocket);
     writeLoftMotor(root, d.motorRef, d.motorSettings);
+    writeLoftConfigurations(root, d);
 
     writeConditions(root, d.conditions);
     writeOptions(root, d.options);
@@ -437,7 +447,7 @@ std::string serializeLoft(const Design& d)
 
 Design parseLoft(const std::string& xml, const std::string& fileName, Warnings* warnings)
 {
-    const LoftXmlContext ctx(xml, fileName, warnings);
+    LoftXmlContext ctx(xml, fileName, warnings);
     pugi::xml_document doc;
     const pugi::xml_parse_result r =
         doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
@@ -465,8 +475,12 @@ Design parseLoft(const std::string& xml, const std::string& fileName, Warnings* 
 
     Design d;
     d.sourcePath = fileName;
+    // The motor configurations first: the rocket's mounts and the cases name them.
+    const pugi::xml_node configurations = root.child("configurations");
+    if (configurations)
+        readLoftConfigurations(ctx, configurations, d);
     bool seenRocket = false, seenMotor = false, seenCond = false, seenSim = false, seenDisp = false,
-         seenList = false;
+         seenList = false, seenConfigurations = false;
     auto once = [&](bool& seen, const pugi::xml_node& e) {
         if (seen)
             ctx.warn(e, e.name(), "section given twice; this one is ignored");
@@ -498,6 +512,8 @@ Design parseLoft(const std::string& xml, const std::string& fileName, Warnings* 
         } else if (name == "simulations") {
             if (once(seenList, e))
                 readSimulations(ctx, e, d);
+        } else if (name == "configurations") {
+            once(seenConfigurations, e);  // the first was read above
         } else {
             ComponentType t;
             if (typeFromKey(name, &t))
@@ -506,6 +522,8 @@ Design parseLoft(const std::string& xml, const std::string& fileName, Warnings* 
             ctx.warn(e, name, "unknown element in <loft> ignored");
         }
     }
+    if (configurations)
+        checkLoftInactiveStages(ctx, configurations, d);
     // A file without a list (written before there was one) has one simulation: its settings.
     if (!seenList) {
         d.simulations.assign(1, SimulationCase{});

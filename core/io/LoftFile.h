@@ -6,10 +6,13 @@
 //   <loft version="1">
 //     <rocket name="...">  ...stages and parts, one element per component (io/LoftComponents.h)
 //     <motor ref="AeroTech:K550W" />
+//     <configurations> ...named motor configurations, when the design has any
+//                  (io/LoftConfigurations.h; the mounts' entries are in <rocket>)
 //     <conditions> ...LaunchConditions properties, <wind_levels>, <atmosphere_table>,
 //                  <weather_file>, <launch_time_utc>, <launch_time_window start end>
 //     <simulation> ...SimulationOptions properties, <drag_table_power_off>, <drag_table_power_on>
 //     <dispersion> ...DispersionSettings properties
+//     <simulations active="N"> ...<case name="..." configuration="..."> each
 //   </loft>
 //
 // Units: SI, except angles in degrees. Every property is written (explicit files are easier to

@@ -65,9 +65,9 @@ double number(const LoftXmlContext& ctx, const pugi::xml_node& e, double min, do
 } // namespace
 
 void readLoftMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, std::string& ref,
-                   MotorSettings& s)
+                   MotorSettings& s, const LoftMotorExtras& extras)
 {
-    static const char* const known[] = {"ref", nullptr};
+    const char* const known[] = {"ref", extras.attribute, nullptr};
     ctx.warnUnknownAttributes(motor, "motor", known);
     ref = motor.attribute("ref").value();
     for (const pugi::xml_node& e : motor.children()) {
@@ -108,7 +108,7 @@ void readLoftMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, std::
                 ctx.fail(e, "motor/burn_time_mode", "'" + v + "' is not one of: crop, stretch");
         } else if (name == "propellant_mass_curve") {
             s.propellantMassCurve = text(e);
-        } else {
+        } else if (!(extras.child && extras.child(e))) {
             ctx.warn(e, "motor/" + name, "unknown element in <motor> ignored");
         }
     }
@@ -124,7 +124,7 @@ void readLoftMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, std::
         ctx.fail(motor, "motor/grain_inner_radius", "must be smaller than grain_outer_radius");
 }
 
-void writeLoftMotor(pugi::xml_node parent, const std::string& ref, const MotorSettings& s)
+pugi::xml_node writeLoftMotor(pugi::xml_node parent, const std::string& ref, const MotorSettings& s)
 {
     pugi::xml_node m = parent.append_child("motor");
     m.append_attribute("ref") = ref.c_str();
@@ -144,6 +144,7 @@ void writeLoftMotor(pugi::xml_node parent, const std::string& ref, const MotorSe
         put("thrust_multiplier", formatLoftNumber(s.thrustMultiplier));
     if (!s.propellantMassCurve.empty())
         put("propellant_mass_curve", s.propellantMassCurve);
+    return m;
 }
 
 } // namespace loft

@@ -9,12 +9,23 @@
 
 #include <pugixml.hpp>
 
+#include <functional>
 #include <string>
 
 namespace loft {
 
+// What an element in the form of <motor> may hold beyond a motor (a mount's entry for a named
+// motor configuration, io/LoftConfigurations.h): one more attribute, and the child elements
+// `child` takes (it returns false for those it does not know, which then warn).
+struct LoftMotorExtras {
+    const char* attribute = nullptr;
+    std::function<bool(const pugi::xml_node&)> child;
+};
+
 void readLoftMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, std::string& ref,
-                   MotorSettings& settings);
-void writeLoftMotor(pugi::xml_node parent, const std::string& ref, const MotorSettings& settings);
+                   MotorSettings& settings, const LoftMotorExtras& extras = {});
+// Appends <motor ref="..."> with the numbers that are set; returns it.
+pugi::xml_node writeLoftMotor(pugi::xml_node parent, const std::string& ref,
+                              const MotorSettings& settings);
 
 } // namespace loft

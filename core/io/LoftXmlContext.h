@@ -1,6 +1,7 @@
 #pragma once
 // Shared state of one .loft read: the file name for messages, the map from buffer offsets to
-// line numbers, and the warning sink. Every located message of the reader goes through here so
+// line numbers, the warning sink, and the names of the design's motor configurations (read
+// before the rest, so that every reference to one is checked where it stands). Every located message of the reader goes through here so
 // that errors and warnings read alike: "file:line: field: message" (util/InputError.h).
 #include "util/InputError.h"
 
@@ -29,8 +30,13 @@ public:
     void warnUnknownAttributes(const pugi::xml_node& node, const std::string& field,
                                const char* const* known) const;
 
+    // The design's motor configuration names (io/LoftConfigurations.h), set once they are read.
+    void setConfigurationNames(std::vector<std::string> names) { configurations_ = std::move(names); }
+    const std::vector<std::string>& configurationNames() const { return configurations_; }
+
 private:
     std::string fileName_;
+    std::vector<std::string> configurations_;
     std::vector<std::ptrdiff_t> lineStarts_;  // offset of the first character of each line
     Warnings* warnings_;
 };

@@ -1,0 +1,60 @@
+#pragma once
+// Named motor configurations in a .loft file (model/MotorConfiguration.h; the file form is
+// docs/design-format.md, "Motor configurations"):
+//
+//   <configurations active="Sustainer only">     the list; `active` (written when set): the one
+//     <configuration name="Full stack" />          the active simulation flies (Design::
+//     <configuration name="Sustainer only">        configuration, one home as the design's <motor>)
+//       <inactive_stage>Booster</inactive_stage>  a stage that does not fly in it, by name
+//     </configuration>
+//   </configurations>
+//
+// and in a stage, pod set or booster set, after its own <motor>, one entry per configuration that
+// gives the mount another motor (in name order):
+//
+//   <motor configuration="NAME" ref="...">   the children of <motor> (io/LoftMotor.h), and first
+//     ...                                      the mount's numbers for that motor, as the mount's
+//   </motor>                                   own properties: a stage's ignition_event,
+//                                              ignition_delay, motor_delay, motor_plugged; a
+//                                              booster set's motor_delay, motor_plugged (every
+//                                              one written; missing ones take their defaults)
+//   <motor configuration="NAME" />           the mount is empty in that configuration
+//
+// Errors (InputError naming file, line, field): a configuration name that is empty or given twice
+// ("configurations/configuration N/name"), an `active` that names none of them
+// ("configurations/active"), a mount entry naming no configuration of the list
+// ("<mount>/motor/configuration"), an inactive_stage that names no stage of the rocket
+// ("configurations/configuration N/inactive_stage"), an invalid number of an entry
+// ("<mount>/motor[NAME]/<key>"). A case's configuration is checked by readLoftConfigurationName.
+#include "io/LoftXmlContext.h"
+#include "model/Design.h"
+
+#include <pugixml.hpp>
+
+#include <string>
+
+namespace loft {
+
+// Writes <configurations> when the design has any (a design without keeps its bytes).
+void writeLoftConfigurations(pugi::xml_node root, const Design& d);
+// Writes the entries of a stage or a pod / booster set (nothing for other components).
+void writeLoftMountMotors(pugi::xml_node mount, const Component& c);
+
+// Reads <configurations> into d.configurations and d.configuration, and gives `ctx` the names, so
+// that it is read before the rest of the file.
+void readLoftConfigurations(LoftXmlContext& ctx, const pugi::xml_node& list, Design& d);
+// Once the rocket is read: every inactive_stage of `list` names one of its stages.
+void checkLoftInactiveStages(const LoftXmlContext& ctx, const pugi::xml_node& list, const Design& d);
+
+// The configuration `node`'s attribute `attribute` names (empty if it has none), checked against
+// the names `ctx` holds; an unknown or empty name fails with `field`.
+std::string readLoftConfigurationName(const LoftXmlContext& ctx, const pugi::xml_node& node,
+                                      const char* attribute, const std::string& field);
+
+// If `motor` (a <motor> child of stage or set `mount`, its field prefix `owner`) is an entry
+// (it carries `configuration`), reads it into the mount's configurationMotors and returns true;
+// returns false for the mount's own motor.
+bool readLoftMountMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, Component& mount,
+                        const std::string& owner);
+
+} // namespace loft
