@@ -2,6 +2,7 @@
 
 #include "util/Angles.h"
 #include "files/DesignFiles.h"
+#include "model/MotorConfigurations.h"
 #include "util/UtcTime.h"
 
 #include <filesystem>
@@ -16,7 +17,8 @@ namespace loft::cli {
 const std::set<std::string>& flightValueOptions()
 {
     static const std::set<std::string> o{"motor", "rail-length", "rail-angle", "rail-azimuth",
-                                         "wind", "site-elevation", "rtol", "sim", "weather", "time"};
+                                         "wind", "site-elevation", "rtol", "sim", "config", "weather",
+                                         "time"};
     return o;
 }
 
@@ -46,7 +48,11 @@ const std::string& flightOptionsHelp()
            "                                ")
         + rtolDefault + " in a design that sets none)\n"
            "  --sim N|NAME                  which of the design's simulations to fly (number from 1 or\n"
-           "                                name; .loft and .ork; default: the active one)\n";
+           "                                name; .loft and .ork; default: the active one)\n"
+           "  --config NAME                 fly that simulation with the design's motor configuration\n"
+           "                                NAME (which motor each mount holds, which stages fly)\n"
+           "                                instead of its own; the simulation's motor burns in the\n"
+           "                                aft-most stage that flies\n";
     return help;
 }
 
@@ -72,6 +78,16 @@ Design loadDesignWithOverrides(const Args& args, std::ostream& err, size_t files
     Design d = openDesign(path, &warnings, args.value("sim").value_or(""));
     for (const auto& w : warnings)
         err << "warning: " << w.text() << "\n";
+    if (auto v = args.value("config")) {
+        if (!v->empty() && !findConfiguration(d, *v)) {
+            std::string names;
+            for (const MotorConfiguration& c : d.configurations)
+                names += (names.empty() ? "'" : ", '") + c.name + "'";
+            throw UsageError("option --config: no motor configuration named '" + *v + "' in " + path
+                             + (names.empty() ? std::string(" (it has none)") : " (it has " + names + ")"));
+        }
+        d.configuration = *v;
+    }
 
     constexpr double deg = kRadiansPerDegree;
     PropertySet& c = d.conditions.props;

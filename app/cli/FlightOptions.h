@@ -2,7 +2,7 @@
 // The design-loading and launch-override options shared by `simulate` and `montecarlo`:
 // DESIGN [--motor MFR:DESIGNATION|FILE] [--rail-length M] [--rail-angle DEG]
 // [--rail-azimuth DEG] [--wind SPEED@FROM_DEG] [--site-elevation M] [--weather FILE] [--time T]
-// [--rtol X] [--sim N|NAME]
+// [--rtol X] [--sim N|NAME] [--config NAME]
 #include "Args.h"
 #include "model/Design.h"
 #include "sim/FlightSetup.h"

@@ -6,6 +6,7 @@
 #include "FlightOptions.h"
 #include "Json.h"
 #include "aero/Stability.h"
+#include "model/MotorConfigurations.h"
 #include "sim/FlightSetup.h"
 #include "sim/MotorSetup.h"
 
@@ -23,9 +24,13 @@ int runStability(const std::vector<std::string>& argv, std::ostream& out, std::o
     values.insert({"mach", "aoa", "cross-flow"});
     const Args args(argv, values, {"json", "help"});
     if (args.flag("help")) {
-        out << "Usage: loft-cli stability DESIGN [--mach M] [--aoa DEG] [--cross-flow DEG] [--motor ...] [--json]\n"
+        out << "Usage: loft-cli stability DESIGN [--mach M] [--aoa DEG] [--cross-flow DEG] [--motor ...]\n"
+               "                           [--sim N|NAME] [--config NAME] [--json]\n"
                "Static stability with the motor loaded (at ignition): mass, CG, CP, CN-alpha,\n"
-               "margin in calibers and in % of length, with each component's contribution.\n"
+               "margin in calibers and in % of length, with each component's contribution, of the\n"
+               "rocket the simulation's motor configuration flies (printed; none: as built).\n"
+               "  --sim N|NAME  which of the design's simulations (default: the active one)\n"
+               "  --config NAME fly the design's motor configuration NAME instead of the simulation's\n"
                "  --mach M      Mach number (default 0.3)\n"
                "  --aoa DEG     angle of attack (default 0)\n"
                "  --cross-flow DEG  direction of the cross flow about the axis, measured as a fin\n"
@@ -34,7 +39,10 @@ int runStability(const std::vector<std::string>& argv, std::ostream& out, std::o
                "  --json        print one JSON object\n";
         return Ok;
     }
-    const Design design = loadDesignWithOverrides(args, err);
+    const Design chosen = loadDesignWithOverrides(args, err);
+    // The rocket the configuration flies: its switched-off stages gone, its mounts' motors in
+    // place (resolveDesign below applies it again to the copy it is given: a no-op).
+    const Design design = configuredDesign(chosen);
     const double mach = args.number("mach").value_or(0.3);
     const double aoa = args.number("aoa").value_or(0.0);
     if (mach < 0 || mach > 10)
@@ -64,6 +72,7 @@ int runStability(const std::vector<std::string>& argv, std::ostream& out, std::o
         JsonWriter w(out);
         w.beginObject();
         w.field("motor", motorId);
+        w.field("configuration", chosen.configuration);
         w.field("mach", mach);
         w.field("aoa_deg", aoa);
         w.field("mass_kg", s.mass_kg);
@@ -88,7 +97,10 @@ int runStability(const std::vector<std::string>& argv, std::ostream& out, std::o
     }
     char line[160];
     out << "Stability at Mach " << mach << ", angle of attack " << aoa << " deg"
-        << (motorId.empty() ? " (no motor)" : " with " + motorId) << "\n";
+        << (motorId.empty() ? " (no motor)" : " with " + motorId) << "\n"
+        << "  Configuration: "
+        << (chosen.configuration.empty() ? std::string("as built") : "'" + chosen.configuration + "'")
+        << "\n";
     std::snprintf(line, sizeof line,
                   "  Mass %.3f kg   CG %.1f mm   CP %.1f mm   CN-alpha %.3f /rad\n"
                   "  Margin %.2f cal (%.1f %% of length %.1f mm, diameter %.1f mm)\n",

@@ -62,13 +62,24 @@ private:
     fs::path fromDir_, toDir_;
 };
 
-// The motors of pod and booster sets, wherever they sit in the tree.
-void rebaseSetMotors(const Rebase& r, Component& c)
+void rebaseConfigurationMotors(const Rebase& r, std::map<std::string, MountMotor>& entries)
 {
-    if (auto* set = dynamic_cast<PodSet*>(&c))
+    for (auto& [name, m] : entries)
+        r.motor(m.motorRef, m.motorSettings);
+}
+
+// The motors of pod and booster sets, wherever they sit in the tree, and every mount's motors
+// of the named configurations (model/MotorConfiguration.h).
+void rebaseTreeMotors(const Rebase& r, Component& c)
+{
+    if (auto* set = dynamic_cast<PodSet*>(&c)) {
         r.motor(set->motorRef, set->motorSettings);
+        rebaseConfigurationMotors(r, set->configurationMotors);
+    }
+    if (auto* stage = dynamic_cast<Stage*>(&c))
+        rebaseConfigurationMotors(r, stage->configurationMotors);
     for (const auto& child : c.children())
-        rebaseSetMotors(r, *child);
+        rebaseTreeMotors(r, *child);
 }
 
 } // namespace
@@ -91,7 +102,7 @@ void rebaseDesignPaths(Design& d, const std::string& newPath)
         for (const auto& child : d.rocket->children())
             if (auto* st = dynamic_cast<Stage*>(child.get()))
                 r.motor(st->motorRef, st->motorSettings);
-        rebaseSetMotors(r, *d.rocket);
+        rebaseTreeMotors(r, *d.rocket);
     }
     for (SimulationCase& c : d.simulations) {
         r.motor(c.motorRef, c.motorSettings);

@@ -11,7 +11,8 @@ namespace loft {
 
 // Re-expresses every relative path `d` names, as resolved beside `d.sourcePath`, relative to the
 // folder of `newPath`, and sets `d.sourcePath = newPath`: the motor file of the design, of each
-// upper stage and of each simulation (a "file.eng#DESIGNATION" keeps its designation; a library
+// upper stage, of each pod and booster set, of every mount's entry for a named motor
+// configuration and of each simulation (a "file.eng#DESIGNATION" keeps its designation; a library
 // id is no path), their propellant-mass curves, the atmosphere table, the weather file and the
 // C_D(Mach) tables (the design's and each simulation's). Absolute paths stay as they are; a
 // path that no relative path can reach from the new folder becomes absolute. Nothing changes

@@ -38,6 +38,16 @@ std::string motorFile(const std::string& ref)
     return ref.substr(0, ref.find('#'));
 }
 
+// The first body tube of the design's aft-most stage (where a test puts its pod and booster sets).
+Component* bottomStageTube(Design& d)
+{
+    Component* bottom = d.rocket->child(d.rocket->childCount() - 1);
+    for (size_t i = 0; i < bottom->childCount(); ++i)
+        if (dynamic_cast<BodyTube*>(bottom->child(i)))
+            return bottom->child(i);
+    return nullptr;
+}
+
 } // namespace
 
 class TestDesignPaths : public QObject {
@@ -124,11 +134,7 @@ private slots:
     void podAndBoosterSetMotorsAreRebased()
     {
         Design d = readLoftFile(std::string(LOFT_RESOURCES_DIR) + "/examples/two-stage-hpr.loft");
-        Component* bottom = d.rocket->child(d.rocket->childCount() - 1);
-        Component* tube = nullptr;
-        for (size_t i = 0; i < bottom->childCount() && !tube; ++i)
-            if (dynamic_cast<BodyTube*>(bottom->child(i)))
-                tube = bottom->child(i);
+        Component* tube = bottomStageTube(d);
         QVERIFY(tube);
         auto& boosters = static_cast<BoosterSet&>(tube->addChild(std::make_unique<BoosterSet>()));
         boosters.motorRef = "motors/booster.eng#H128W";
@@ -138,6 +144,33 @@ private slots:
         rebaseDesignPaths(d, "/work/b/c/design.loft");
         QCOMPARE(boosters.motorRef, std::string("../../a/motors/booster.eng#H128W"));
         QCOMPARE(pods.motorRef, std::string("../../a/pod.rse"));
+    }
+
+    void configurationMotorsAreRebased()
+    {
+        Design d = readLoftFile(std::string(LOFT_RESOURCES_DIR) + "/examples/two-stage-hpr.loft");
+        d.configurations.push_back({"Test", {}});
+        auto& upper = static_cast<Stage&>(*d.rocket->child(0));
+        MountMotor stageMotor;
+        stageMotor.motorRef = "motors/other.eng#J90";
+        stageMotor.motorSettings.propellantMassCurve = "curve.csv";
+        upper.configurationMotors["Test"] = stageMotor;
+        Component* tube = bottomStageTube(d);
+        QVERIFY(tube);
+        auto& pods = static_cast<PodSet&>(tube->addChild(std::make_unique<PodSet>()));
+        MountMotor podMotor;
+        podMotor.motorRef = "pod.rse";
+        pods.configurationMotors["Test"] = podMotor;
+        MountMotor library;  // a library id is no path
+        library.motorRef = "AeroTech:J350W";
+        pods.configurationMotors["Library"] = library;
+        d.sourcePath = "/work/a/design.loft";
+        rebaseDesignPaths(d, "/work/b/c/design.loft");
+        QCOMPARE(upper.configurationMotors["Test"].motorRef, std::string("../../a/motors/other.eng#J90"));
+        QCOMPARE(upper.configurationMotors["Test"].motorSettings.propellantMassCurve,
+                 std::string("../../a/curve.csv"));
+        QCOMPARE(pods.configurationMotors["Test"].motorRef, std::string("../../a/pod.rse"));
+        QCOMPARE(pods.configurationMotors["Library"].motorRef, std::string("AeroTech:J350W"));
     }
 
     void orkExportKeepsTheWeatherAsWindAndSiteAir()
