@@ -4,6 +4,8 @@
 // invalid reference is an InputError naming the file, the line (found in the test's own text by
 // a marker, independently of the reader's line map) and the field.
 #include "io/LoftFile.h"
+#include "ExpectInputError.h"
+#include "TextLines.h"
 #include "model/PodSet.h"
 #include "model/Rocket.h"
 
@@ -12,6 +14,7 @@
 #include <string>
 
 using namespace loft;
+using loft::test::lineOf;
 
 namespace {
 
@@ -66,17 +69,6 @@ const std::string kDesign = R"(<?xml version="1.0" encoding="UTF-8"?>
   </simulations>
 </loft>
 )";
-
-int lineOf(const std::string& text, const std::string& marker)
-{
-    const auto pos = text.find(marker);
-    if (pos == std::string::npos)
-        return -1;
-    int line = 1;
-    for (size_t i = 0; i < pos; ++i)
-        line += text[i] == '\n';
-    return line;
-}
 
 // kDesign with `from` replaced by `to` (which must occur).
 std::string edited(const std::string& from, const std::string& to)
@@ -258,18 +250,13 @@ private slots:
         const std::string text = xml.toStdString();
         const int line = lineOf(text, marker.toStdString());
         QVERIFY2(line > 0, qPrintable(marker));
-        try {
-            parseLoft(text, kFile);
-            QFAIL("expected InputError");
-        } catch (const InputError& e) {
-            const std::string what = e.what();
-            QCOMPARE(e.where().file, kFile);
-            QCOMPARE(e.where().line, line);
-            QCOMPARE(e.where().field, field.toStdString());
-            const std::string prefix = kFile + ":" + std::to_string(line) + ": " + field.toStdString() + ": ";
-            QVERIFY2(what.rfind(prefix, 0) == 0, what.c_str());
-            QVERIFY2(what.find(message.toStdString()) != std::string::npos, what.c_str());
-        }
+        const InputError e = loft::test::expectInputError([&] { parseLoft(text, kFile); });
+        const std::string what = e.what();
+        const std::string prefix = kFile + ":" + std::to_string(line) + ": " + field.toStdString() + ": ";
+        QVERIFY2(what.rfind(prefix, 0) == 0, what.c_str());  // file, line and field, in that order
+        QCOMPARE(e.where().line, line);
+        QCOMPARE(QString::fromStdString(e.where().field), field);
+        QVERIFY2(what.find(message.toStdString()) != std::string::npos, what.c_str());
     }
 
     void activeCaseConfigurationWarns()

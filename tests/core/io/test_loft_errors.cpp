@@ -2,12 +2,14 @@
 // line and the field; unknown elements only warn. The expected line of each case is found in the
 // test's own XML text (the line holding a marker), independently of the reader's line map.
 #include "io/LoftFile.h"
+#include "TextLines.h"
 
 #include <QtTest>
 
 #include <string>
 
 using namespace loft;
+using loft::test::lineOf;
 
 namespace {
 
@@ -31,18 +33,6 @@ std::string withParts(const std::string& stageParts)
 std::string inBody(const std::string& bodyContent)
 {
     return withParts("      <bodytube name=\"Body\">\n" + bodyContent + "      </bodytube>\n");
-}
-
-// 1-based line of the first occurrence of `marker` in `text`.
-int lineOf(const std::string& text, const std::string& marker)
-{
-    const auto pos = text.find(marker);
-    if (pos == std::string::npos)
-        return -1;
-    int line = 1;
-    for (size_t i = 0; i < pos; ++i)
-        line += text[i] == '\n';
-    return line;
 }
 
 } // namespace

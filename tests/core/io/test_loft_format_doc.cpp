@@ -5,6 +5,8 @@
 #include "io/LoftFile.h"
 #include "model/Assembly.h"
 #include "model/Component.h"
+#include "model/PodSet.h"
+#include "model/Rocket.h"
 
 #include "NearCompare.h"
 
@@ -39,6 +41,16 @@ std::string section(const std::string& doc, const std::string& heading)
     return doc.substr(b, e == std::string::npos ? std::string::npos : e - b);
 }
 
+// The first ```xml block of a section.
+std::string xmlBlock(const std::string& section)
+{
+    const auto b = section.find("```xml\n");
+    if (b == std::string::npos)
+        return {};
+    const auto e = section.find("```", b + 7);
+    return e == std::string::npos ? std::string() : section.substr(b + 7, e - b - 7);
+}
+
 void checkKeysListed(const std::string& doc, const std::string& heading,
                      const std::vector<PropertySpec>& specs, size_t from,
                      size_t to = static_cast<size_t>(-1))
@@ -60,6 +72,7 @@ class TestLoftFormatDoc : public QObject {
 private slots:
     void everyKeyIsDocumented();
     void annotatedExampleIsValid();
+    void configurationsExampleIsValid();
     void examplesUseLibraryMotors();
 };
 
@@ -91,12 +104,8 @@ void TestLoftFormatDoc::everyKeyIsDocumented()
 void TestLoftFormatDoc::annotatedExampleIsValid()
 {
     const std::string doc = docText();
-    const std::string s = section(doc, "## Complete annotated example");
-    const auto b = s.find("```xml\n");
-    QVERIFY(b != std::string::npos);
-    const auto e = s.find("```", b + 7);
-    QVERIFY(e != std::string::npos);
-    const std::string xml = s.substr(b + 7, e - b - 7);
+    const std::string xml = xmlBlock(section(doc, "## Complete annotated example"));
+    QVERIFY(!xml.empty());
     Warnings w;
     const Design d = parseLoft(xml, "example.loft", &w);
     QVERIFY2(w.empty(), w.empty() ? "" : w.front().text().c_str());
@@ -129,6 +138,31 @@ void TestLoftFormatDoc::annotatedExampleIsValid()
     QCOMPARE(mm.name, std::string("Motor mount"));
     LOFT_COMPARE_ABS(mm.aftX_m, 0.09 + 0.215 + 0.005, 1e-12);
     // Saving it gives a canonical file that reads back the same.
+    const std::string canonical = serializeLoft(d);
+    QCOMPARE(serializeLoft(parseLoft(canonical, "example.loft")), canonical);
+}
+
+// "Motor configurations": the example is a valid file that means what its comments say.
+void TestLoftFormatDoc::configurationsExampleIsValid()
+{
+    const std::string xml = xmlBlock(section(docText(), "## Motor configurations"));
+    QVERIFY(!xml.empty());
+    Warnings w;
+    const Design d = parseLoft(xml, "example.loft", &w);
+    QVERIFY2(w.empty(), w.empty() ? "" : w.front().text().c_str());
+    QCOMPARE(d.configurations.size(), size_t(2));
+    QCOMPARE(d.configuration, std::string("Long burn"));
+    QCOMPARE(d.configurations[1].inactiveStages, std::vector<std::string>{"Booster"});
+    const auto& sustainer = static_cast<const Stage&>(*d.rocket->child(0));
+    const MountMotor& longBurn = sustainer.configurationMotors.at("Long burn");
+    QCOMPARE(longBurn.motorRef, std::string("AeroTech:J90W"));
+    QCOMPARE(longBurn.ignitionDelay_s, 0.5);
+    QVERIFY(longBurn.plugged);
+    const Component& boosterBody = *d.rocket->child(1)->child(0);
+    const auto& strapOns = static_cast<const PodSet&>(*boosterBody.child(0));
+    QVERIFY(strapOns.configurationMotors.at("Long burn").empty());
+    QCOMPARE(d.simulations[1].configuration, std::string("Sustainer only"));
+    QCOMPARE(d.simulations[1].motorRef, std::string("AeroTech:J350W"));
     const std::string canonical = serializeLoft(d);
     QCOMPARE(serializeLoft(parseLoft(canonical, "example.loft")), canonical);
 }
