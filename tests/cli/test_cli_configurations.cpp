@@ -1,6 +1,6 @@
 // loft-cli and named motor configurations: --config NAME on simulate, stability and montecarlo
-// flies the chosen simulation with that configuration, a case's own configuration in the file
-// flies with --sim, and an unknown name is exit 2 with the list of the configurations there are.
+// flies the chosen simulation with that configuration (the same flight, stability and Monte Carlo
+// statistics as the rocket made by hand), a case's own configuration in the file flies with --sim, and an unknown name is exit 2 with the list of the configurations there are.
 // Reference: the example two-stage rocket with the booster switched off is, by hand, the file
 // with the booster's <stage> cut out of its text and the J350W as its motor; both are flown by
 // loft-cli and their JSON must agree to the digit.
@@ -109,12 +109,21 @@ private slots:
         QVERIFY2(asBuilt.out.contains("Configuration: as built"), asBuilt.out.constData());
     }
 
-    void montecarloTakesConfig()
+    // Each run's draws depend on the seed and the run only, so the same seed flies the same
+    // dispersed rockets: the statistics agree too.
+    void montecarloConfigIsTheRocketByHand()
     {
-        const Run r = cli({"montecarlo", configured_, "--config", "Sustainer only", "--runs", "2",
-                           "--threads", "1", "--json"});
-        QCOMPARE(r.exitCode, 0);
-        QCOMPARE(parseObject(r.out).value("runs").toInt(), 2);
+        const QStringList runs{"--runs", "10", "--seed", "3", "--threads", "1", "--json"};
+        const Run byHand = cli(QStringList{"montecarlo", oneStage_} + runs);
+        QCOMPARE(byHand.exitCode, 0);
+        const Run config = cli(QStringList{"montecarlo", configured_, "--config", "Sustainer only",
+                                           "--motor", "AeroTech:J350W"} + runs);
+        QCOMPARE(config.exitCode, 0);
+        const QJsonObject got = parseObject(config.out), want = parseObject(byHand.out);
+        QCOMPARE(got.value("runs").toInt(), 10);
+        for (const char* key : {"apogee_mean_m", "apogee_std_m"})
+            QCOMPARE(got.value(key).toDouble(), want.value(key).toDouble());
+        QVERIFY(got.value("apogee_std_m").toDouble() > 0);  // the runs were dispersed
     }
 
     void unknownConfigIsExitTwoListingThem()
