@@ -10,7 +10,7 @@
 //   </configurations>
 //
 // and in a stage, pod set or booster set, after its own <motor>, one entry per configuration that
-// gives the mount another motor (in name order):
+// gives the mount another motor (sorted by name):
 //
 //   <motor configuration="NAME" ref="...">   the children of <motor> (io/LoftMotor.h), and first
 //     ...                                      the mount's numbers for that motor, as the mount's
