@@ -52,7 +52,7 @@ const std::string& flightOptionsHelp()
            "  --config NAME                 fly that simulation with the design's motor configuration\n"
            "                                NAME (which motor each mount holds, which stages fly)\n"
            "                                instead of its own; the simulation's motor burns in the\n"
-           "                                aft-most stage that flies\n";
+           "                                aft-most stage that flies (\"\": the design as built)\n";
     return help;
 }
 
