@@ -50,6 +50,15 @@ const std::string& flightOptionsHelp()
     return help;
 }
 
+const std::vector<std::string>& axialThrustHelp()
+{
+    static const std::vector<std::string> lines{
+        "fly every motor's thrust along the rocket's axis, as OpenRocket",
+        "does (it does not model off-center thrust): for comparing with",
+        "OpenRocket"};
+    return lines;
+}
+
 namespace {
 void setChecked(PropertySet& props, int index, double value, const std::string& option)
 {

@@ -11,6 +11,7 @@
 #include <iosfwd>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace loft::cli {
 
@@ -18,6 +19,10 @@ namespace loft::cli {
 const std::set<std::string>& flightValueOptions();
 // Help text lines for those options.
 const std::string& flightOptionsHelp();
+
+// The help of `--axial-thrust` (simulate, ork-compare: withAxialThrust), one line per entry,
+// without the option's name.
+const std::vector<std::string>& axialThrustHelp();
 
 // Opens the design named by the first positional argument and applies the overrides; exactly
 // `filesAfterDesign` more positional arguments must follow it (compare's LOG).

@@ -43,6 +43,10 @@ void writeFlightSummaryFields(JsonWriter& w, const FlightResult& r, const std::v
         branches.push_back(&b);
     w.objectArray("branches", branches, [&](const FlightResult* b) {
         w.field("name", b->branchName);
+        if (!b->ok()) {  // never silent: the main branch's failure is also the object's own
+            w.field("failure", failureKey(b->failure));
+            w.field("failure_message", b->failureMessage);
+        }
         w.field("apogee_m", b->apogee_m);
         w.field("time_to_apogee_s", b->timeToApogee_s);
         w.field("max_velocity_mps", b->maxVelocity_mps);
@@ -109,6 +113,8 @@ void printFlightSummaryTable(std::ostream& out, const FlightResult& r, const std
                       b.groundHitVelocity_mps, b.flightTime_s);
         out << line;
     }
+    for (const std::string& m : branchFailureMessages(r))
+        out << "  warning: " << m << "\n";
     out << "\nEvents\n";
     for (const auto& e : r.events) {
         std::snprintf(line, sizeof line, "  %8.3f s  %-12s %-18s %9.1f m  %7.1f m/s\n", e.time_s,

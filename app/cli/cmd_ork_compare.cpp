@@ -2,6 +2,7 @@
 // results beside the ones OpenRocket stored (<flightdata>), with the relative differences.
 #include "Args.h"
 #include "CommandRegistry.h"
+#include "FlightOptions.h"
 #include "Json.h"
 #include "ork/OrkFile.h"
 #include "sim/FlightSimulator.h"
@@ -17,14 +18,16 @@ namespace loft::cli {
 namespace {
 
 const char* kHelp =
-    "Usage: loft-cli ork-compare FILE.ork [--sim N|NAME] [--json]\n"
+    "Usage: loft-cli ork-compare FILE.ork [--sim N|NAME] [--axial-thrust] [--json]\n"
     "Flies each simulation stored in an OpenRocket design with its motor configuration and\n"
     "launch conditions, and compares Loft with the results OpenRocket stored: apogee, max\n"
     "velocity, max acceleration, time to apogee, flight time, ground hit velocity and rail\n"
     "exit velocity, each with the relative difference (Loft - OpenRocket) / OpenRocket.\n\n"
     "Options:\n"
     "  --sim N|NAME   compare only this stored simulation (1-based number or name)\n"
-    "  --json         print one JSON object instead of tables\n\n"
+    "  --json         print one JSON object instead of tables\n";
+const char* kHelpNotes =
+    "\n"
     "Flights Loft cannot model exactly (staging, pods, tube fins, simulation extensions) are\n"
     "flown as far as possible and marked. Outdated stored results are marked too.\n"
     "Exit status: 0 success, 2 bad usage or input (a flight that fails is reported, not fatal).\n";
@@ -73,7 +76,8 @@ std::vector<Metric> metricsOf(const OrkStoredSimulation& s, const FlightResult& 
     };
 }
 
-Row flyOne(const std::string& path, int number, std::set<std::string>& seenWarnings, std::ostream& err)
+Row flyOne(const std::string& path, int number, bool axialThrust, std::set<std::string>& seenWarnings,
+          std::ostream& err)
 {
     Row row;
     Warnings warnings;
@@ -85,8 +89,10 @@ Row flyOne(const std::string& path, int number, std::set<std::string>& seenWarni
         // The bottom stage may light nothing and a stage above it light at launch
         // (03.Three-stage.ork): the stages' own motors fly it; simulateFlight reports a flight
         // in which nothing lights at launch.
-        const FlightSetup setup =
+        FlightSetup setup =
             makeFlightSetup(resolveDesign(f.design, f.motor ? &*f.motor : nullptr, &warnings), {}, &warnings);
+        if (axialThrust)
+            setup = withAxialThrust(std::move(setup));
         row.motor = f.motor ? f.motor->id() : setup.liftoffMotor().id();
         row.result = simulateFlight(setup);
         row.flown = row.result.ok();
@@ -125,6 +131,10 @@ void writeJson(std::ostream& out, const std::string& path, const std::vector<Row
         w.field("ok", r.flown);
         if (!r.flown)
             w.field("failure", r.error);
+        w.key("branch_failures").beginArray();
+        for (const std::string& m : branchFailureMessages(r.result))
+            w.value(m);
+        w.endArray();
         w.key("metrics").beginObject();
         for (const Metric& m : r.metrics) {
             w.key(m.key).beginObject();
@@ -156,6 +166,8 @@ void writeTables(std::ostream& out, const std::string& path, const std::vector<R
             out << "  not modelled: " << n << "\n";
         if (!r.flown)
             out << "  Loft could not fly it: " << r.error << "\n";
+        for (const std::string& m : branchFailureMessages(r.result))
+            out << "  warning: " << m << "\n";
         std::snprintf(line, sizeof line, "  %-30s %12s %12s %9s\n", "", "OpenRocket", "Loft", "diff");
         out << line;
         for (const Metric& m : r.metrics) {
@@ -172,9 +184,12 @@ void writeTables(std::ostream& out, const std::string& path, const std::vector<R
 
 int runOrkCompare(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err)
 {
-    const Args args(argv, {"sim"}, {"json", "help"});
+    const Args args(argv, {"sim"}, {"json", "help", "axial-thrust"});
     if (args.flag("help")) {
         out << kHelp;
+        for (size_t i = 0; i < axialThrustHelp().size(); ++i)
+            out << (i == 0 ? "  --axial-thrust " : "                 ") << axialThrustHelp()[i] << "\n";
+        out << kHelpNotes;
         return Ok;
     }
     if (args.positional().size() != 1)
@@ -194,7 +209,7 @@ int runOrkCompare(const std::vector<std::string>& argv, std::ostream& out, std::
     std::set<std::string> seen;
     std::vector<Row> rows;
     for (int n : numbers)
-        rows.push_back(flyOne(path, n, seen, err));
+        rows.push_back(flyOne(path, n, args.flag("axial-thrust"), seen, err));
     if (args.flag("json"))
         writeJson(out, path, rows);
     else

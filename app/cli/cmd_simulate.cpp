@@ -23,10 +23,13 @@ int runSimulate(const std::vector<std::string>& argv, std::ostream& out, std::os
 {
     std::set<std::string> values = flightValueOptions();
     values.insert({"csv", "interval", "report-xml"});
-    const Args args(argv, values, {"json", "help"});
+    const Args args(argv, values, {"json", "help", "axial-thrust"});
     if (args.flag("help")) {
-        out << kHelp << flightOptionsHelp()
-            << "  --csv FILE                    write the time series (units in the header)\n"
+        out << kHelp << flightOptionsHelp();
+        for (size_t i = 0; i < axialThrustHelp().size(); ++i)
+            out << (i == 0 ? "  --axial-thrust                " : "                                ")
+                << axialThrustHelp()[i] << "\n";
+        out << "  --csv FILE                    write the time series (units in the header)\n"
                "  --interval S                  time-series spacing (default 0.05 s)\n"
                "  --json                        print one JSON object instead of a table\n"
                "  --report-xml FILE             XML report of the flight (docs/report-format.md)\n\n"
@@ -40,7 +43,9 @@ int runSimulate(const std::vector<std::string>& argv, std::ostream& out, std::os
             throw UsageError("option --interval: " + why);
         design.options.props.set(SimulationOptions::OutputInterval, *v);
     }
-    const FlightSetup setup = makeFlightSetupReporting(design, err);
+    FlightSetup setup = makeFlightSetupReporting(design, err);
+    if (args.flag("axial-thrust"))
+        setup = withAxialThrust(std::move(setup));
     SimulationControl control;
     control.recordSeries = args.has("csv");
     const FlightResult result = simulateFlight(setup, control);

@@ -278,6 +278,10 @@ void writeFlightDocument(pugi::xml_document& doc, const Design& design, const Fl
     for (const FlightResult* b : all) {
         pugi::xml_node n = appendIndexed(branches, "branch", i++);
         setReportText(n, "name", b->branchName);
+        if (!b->ok()) {  // a failed branch is never silent (the main one's is the flight's too)
+            setReportText(n, "failure", failureKey(b->failure));
+            setReportText(n, "message", b->failureMessage);
+        }
         setReportNumber(n, "apogee_m", b->apogee_m);
         setReportNumber(n, "time_to_apogee_s", b->timeToApogee_s);
         setReportNumber(n, "max_velocity_mps", b->maxVelocity_mps);

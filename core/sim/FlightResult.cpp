@@ -52,4 +52,14 @@ const char* failureKey(FlightFailure f)
     return "unknown";
 }
 
+std::vector<std::string> branchFailureMessages(const FlightResult& r)
+{
+    std::vector<std::string> out;
+    for (const FlightResult& b : r.branches)
+        if (!b.ok())
+            out.push_back("the separated part '" + b.branchName + "' was not flown to the ground ("
+                          + failureKey(b.failure) + "): " + b.failureMessage);
+    return out;
+}
+
 } // namespace loft

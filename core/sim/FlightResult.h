@@ -9,7 +9,8 @@ namespace loft {
 
 struct FlightEvent {
     // "launch", "rail_exit", "ignition", "burnout", "separation", "apogee", "deployment",
-    // "ground_hit"
+    // "tumble" (a separated part whose angle of attack passed the tumble angle under power: it
+    // flies on, where the main branch's flight fails as FlightFailure::Tumbled), "ground_hit"
     std::string type;
     // The recovery device for "deployment"; the stage for "ignition", "separation" and, in a
     // staged flight, "burnout"; else empty.
@@ -71,5 +72,10 @@ struct FlightResult {
     FlightTimeSeries series;
     long integratorSteps = 0, rhsEvaluations = 0;
 };
+
+// One line for each separated part (r.branches) whose flight failed, naming it, the failure and
+// its message; empty when every part flew to the ground. The CLI prints them as warnings: a
+// branch's failure is never silent.
+std::vector<std::string> branchFailureMessages(const FlightResult& r);
 
 } // namespace loft

@@ -94,6 +94,28 @@ std::optional<double> FlightSetup::userZeroLiftCd(double mach, bool motorBurning
     }
 }
 
+FlightSetup withEveryBody(FlightSetup s, const std::function<void(FlightSetup&)>& change)
+{
+    change(s);
+    if (s.nextSeparation) {
+        auto sep = std::make_shared<StageSeparation>(*s.nextSeparation);
+        if (sep->upper)
+            sep->upper = std::make_shared<const FlightSetup>(withEveryBody(*sep->upper, change));
+        if (sep->separated)
+            sep->separated = std::make_shared<const FlightSetup>(withEveryBody(*sep->separated, change));
+        s.nextSeparation = std::move(sep);
+    }
+    return s;
+}
+
+FlightSetup withAxialThrust(FlightSetup s)
+{
+    return withEveryBody(std::move(s), [](FlightSetup& body) {
+        for (MountedMotor& m : body.motors)
+            m.lever = {};
+    });
+}
+
 void applyLaunchConditions(FlightSetup& s, const ResolvedDesign& resolved, const LaunchConditions& c,
                            double turbulenceDuration_s)
 {

@@ -11,8 +11,9 @@
 #include "motor/Motor.h"
 #include "sim/ResolvedDesign.h"
 
-#include <memory>
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,7 +42,8 @@ struct MountedMotor {
     // Where each copy sits across the axis; empty: one copy on the axis. Set with setInstances.
     std::vector<LateralOffset> instances;
     // offsetSum(instances): the lever of the copies' equal thrusts, exactly zero for a pattern
-    // symmetric about the axis.
+    // symmetric about the axis; zero for every motor of a flight flown with its thrust on the
+    // axis (withAxialThrust), whose copies keep their places for mass and inertia.
     LateralOffset lever;
     bool fires() const { return std::isfinite(ignition_s) && motor.totalImpulse_ns() > 0; }
     int copies() const { return instances.empty() ? 1 : static_cast<int>(instances.size()); }
@@ -138,6 +140,19 @@ struct FlightSetup {
 // `warnings`.
 FlightSetup makeFlightSetup(const ResolvedDesign& design, const FlightPerturbation& perturbation = {},
                             Warnings* warnings = nullptr);
+
+// `s` and every set-up it separates into (nextSeparation's upper and separated parts, to any
+// depth), each changed by `change`; the separated set-ups are shared and immutable, so each one
+// is copied.
+FlightSetup withEveryBody(FlightSetup s, const std::function<void(FlightSetup&)>& change);
+
+// `s` with every motor's thrust along the rocket's axis, in every body it flies as: each motor's
+// lever is zero, so thrustMoment is zero at every time, while each copy's mass, CG and inertia
+// stay at its place and the thrust is unchanged. OpenRocket's model (it does not model
+// off-center thrust: its maintainer in openrocket/openrocket PR #3122), for comparing with it
+// (`loft-cli simulate --axial-thrust`, `ork-compare --axial-thrust`). Applied once to the built
+// set-up: the flight's per-step code does not know about it.
+FlightSetup withAxialThrust(FlightSetup s);
 
 // Sets the site, atmosphere, wind and rail of `s` from launch conditions `c` (those of `design`
 // or a Monte Carlo draw of them); s.geometry must already be built. An atmosphere table and a

@@ -73,6 +73,9 @@ private:
     FlightResult r_;
     long nextSample_ = 0;
     bool railExited_ = false, apogeeDone_ = false, ballisticDone_ = false;
+    // A separated part's flight (runBranch): one that tumbles under power flies on to the ground
+    // with a "tumble" event (tumbled_), where the main branch's flight stops as lost.
+    bool separatedPart_ = false, tumbled_ = false;
     std::vector<bool> ignited_, burnedOut_, deployed_;
     double apogeeTime_ = 0;
 };
@@ -134,6 +137,7 @@ FlightResult Flight::runBranch(const BranchStart& start)
     r_.branchName = s_->branchName;
     FlightState y = start.y;
     railExited_ = true;
+    separatedPart_ = true;
     setBody(*s_, start.t, y, start.deployed);
     if (c_.recordSeries && s_->outputInterval_s > 0)
         nextSample_ = static_cast<long>(std::ceil(start.t / s_->outputInterval_s - 1e-9));
@@ -319,7 +323,14 @@ FlightResult Flight::fly(double t, FlightState y, FlightPhase phase)
                     maxRoll = d.rollRate_radps;
                 if (phase == FlightPhase::Free && tt <= tb) {
                     minMargin = std::min(minMargin, d.margin_cal);
-                    if (d.alpha_rad > kTumbleAngle_rad && d.airspeed_mps > kTumbleMinAirspeed_mps) {
+                    const bool tumbles = d.alpha_rad > kTumbleAngle_rad && d.airspeed_mps > kTumbleMinAirspeed_mps;
+                    if (tumbles && separatedPart_ && !tumbled_) {
+                        // A jettisoned booster still burning (Pods--powered with recovery
+                        // deployment.ork's pods, lit to 1.01 s, separate at 0.86 s) is no lost
+                        // flight: it tumbles and falls, as OpenRocket's branch does.
+                        tumbled_ = true;
+                        record("tumble", tt, s);
+                    } else if (tumbles && !separatedPart_) {
                         r_.failure = FlightFailure::Tumbled;
                         r_.failureMessage = "the rocket tumbled under power at t = "
                                             + std::to_string(tt) + " s (angle of attack "

@@ -343,6 +343,41 @@ private slots:
         QVERIFY(std::abs(apogee["rel_diff"].toDouble()) <= 0.05);
     }
 
+    // Pods--powered with recovery deployment.ork, Simulation 1: its two pods push off the axis,
+    // which OpenRocket does not model (openrocket PR #3122). With --axial-thrust both commands fly
+    // every thrust on the axis and the apogee is within 2 % of the 342.565 m OpenRocket stored;
+    // the separated booster, tumbling while its pods burn, flies to the ground either way
+    // (events "tumble" and "ground_hit", no "failure" key in its branch object).
+    void axialThrustFliesAsOpenRocket()
+    {
+        const QString pods = QString(LOFT_SHARED_DIR) + "/openrocket/examples/Pods--powered with recovery deployment.ork";
+        const Run compare = cli({"ork-compare", pods, "--sim", "1", "--axial-thrust", "--json"});
+        QCOMPARE(compare.exitCode, 0);
+        const QJsonObject sim = parseObject(compare.out)["simulations"].toArray().at(0).toObject();
+        QVERIFY(sim["branch_failures"].toArray().isEmpty());
+        const QJsonObject apogee = sim["metrics"].toObject()["apogee_m"].toObject();
+        QCOMPARE(apogee["openrocket"].toDouble(), 342.565);
+        QVERIFY2(std::abs(apogee["rel_diff"].toDouble()) <= 0.02, qPrintable(QString::number(apogee["rel_diff"].toDouble())));
+
+        const Run axial = cli({"simulate", pods, "--sim", "1", "--axial-thrust", "--json"});
+        QCOMPARE(axial.exitCode, 0);
+        const QJsonObject o = parseObject(axial.out);
+        QCOMPARE(o["apogee_m"].toDouble(), apogee["loft"].toDouble());
+        const QJsonArray branches = o["branches"].toArray();
+        QCOMPARE(branches.size(), 2);
+        const QJsonObject booster = branches.at(1).toObject();
+        QCOMPARE(booster["name"].toString(), QString("Booster"));
+        QVERIFY(!booster.contains("failure"));
+        QStringList types;
+        for (const auto& e : booster["events"].toArray())
+            types << e.toObject()["type"].toString();
+        QVERIFY2(types.contains("tumble") && types.last() == "ground_hit", qPrintable(types.join(",")));
+        QVERIFY(booster["apogee_m"].toDouble() > 25);
+
+        for (const char* cmd : {"simulate", "ork-compare"})
+            QVERIFY2(QString::fromUtf8(cli({cmd, "--help"}).out).contains(QRegularExpression("--axial-thrust +fly every motor's thrust along the rocket's axis")), cmd);
+    }
+
     void badUsageIsExitTwo()
     {
         QCOMPARE(cli({}).exitCode, 2);

@@ -338,16 +338,7 @@ void landingInMeanWind(const OrkFlight& f, Flight& out, Warnings& w)
 // `s` with its wind (and that of every set-up it separates into) replaced by `wind`.
 FlightSetup withWind(FlightSetup s, const WindModel& wind)
 {
-    s.wind = wind;
-    if (s.nextSeparation) {
-        auto sep = std::make_shared<StageSeparation>(*s.nextSeparation);
-        if (sep->upper)
-            sep->upper = std::make_shared<const FlightSetup>(withWind(*sep->upper, wind));
-        if (sep->separated)
-            sep->separated = std::make_shared<const FlightSetup>(withWind(*sep->separated, wind));
-        s.nextSeparation = sep;
-    }
-    return s;
+    return withEveryBody(std::move(s), [&](FlightSetup& body) { body.wind = wind; });
 }
 
 // Loft's landing point flown in the wind OpenRocket's stored flight met, for the drift flights

@@ -40,6 +40,18 @@ FlightSetup setupOf(const Design& d, const Motor& m)
     return makeFlightSetup(resolveDesign(d, &m));
 }
 
+// The simple rocket with two motors side by side: `a` at y = +offset, `b` at y = -offset.
+FlightSetup pairOnY(const Motor& a, const Motor& b, double offset_m)
+{
+    FlightSetup s = setupOf(clustered(1, 1.0), a);
+    MountedMotor ma = s.motors.front(), mb = ma;
+    mb.motor = b;
+    ma.setInstances({{offset_m, 0}});
+    mb.setInstances({{-offset_m, 0}});
+    s.motors = {ma, mb};
+    return s;
+}
+
 } // namespace
 
 class TestClusterMotors : public QObject {
@@ -115,12 +127,7 @@ private slots:
     void unlikePairMomentByHand()
     {
         // A: 100 N for 2 s at y = +50 mm; B: 60 N for 1 s at y = -50 mm.
-        FlightSetup s = setupOf(clustered(1, 1.0), test::constantThrustMotor(100, 2, 0.1, 0.2));
-        MountedMotor a = s.motors.front(), b = a;
-        b.motor = test::constantThrustMotor(60, 1, 0.05, 0.15);
-        a.setInstances({{0.05, 0}});
-        b.setInstances({{-0.05, 0}});
-        s.motors = {a, b};
+        FlightSetup s = pairOnY(test::constantThrustMotor(100, 2, 0.1, 0.2), test::constantThrustMotor(60, 1, 0.05, 0.15), 0.05);
         // t = 0.5: M_z = -(0.05 * 100 + (-0.05) * 60) = -2 N m; M_y = 0.
         QCOMPARE(s.thrustMoment(0.5).y_m, 0.0);
         LOFT_COMPARE_ABS(s.thrustMoment(0.5).z_m, -2.0, 1e-12);
@@ -132,19 +139,38 @@ private slots:
         QCOMPARE(s.thrustMoment(3.0).z_m, 0.0);
     }
 
+    void axialThrustHasNoMoment()
+    {
+        // The unlike pair above with every thrust on the axis (OpenRocket's model,
+        // withAxialThrust): no moment at any time, the same thrust, mass and inertia (the copies
+        // stay at +-50 mm: the transverse inertia keeps their Steiner terms).
+        const FlightSetup s = pairOnY(test::constantThrustMotor(100, 2, 0.1, 0.2), test::constantThrustMotor(60, 1, 0.05, 0.15), 0.05);
+        const FlightSetup axial = withAxialThrust(s);
+        LOFT_COMPARE_ABS(s.thrustMoment(0.5).z_m, -2.0, 1e-12);  // as unlikePairMomentByHand
+        for (double t : {0.0, 0.5, 1.5, 3.0}) {
+            QCOMPARE(axial.thrustMoment(t).y_m, 0.0);
+            QCOMPARE(axial.thrustMoment(t).z_m, 0.0);
+            QCOMPARE(axial.thrust(t), s.thrust(t));
+            QCOMPARE(axial.massAt(t).iyy_kgm2, s.massAt(t).iyy_kgm2);
+            QCOMPARE(axial.massAt(t).cg_m, s.massAt(t).cg_m);
+        }
+        // The unlike pair below, which lands south, flies straight up with its thrust on the axis.
+        const FlightSetup south = pairOnY(test::constantThrustMotor(150, 2, 0.1, 0.2), test::constantThrustMotor(100, 1, 0.1, 0.2), 0.02);
+        QVERIFY(simulateFlight(south).landingNorth_m < -1.0);
+        const FlightResult r = simulateFlight(withAxialThrust(south));
+        QVERIFY2(r.ok(), r.failureMessage.c_str());
+        QCOMPARE(r.landingNorth_m, 0.0);
+        QCOMPARE(r.landingEast_m, 0.0);
+    }
+
     void unlikePairYawsAwayFromTheStrongerMotor()
     {
         // Vertical rail, no wind: on the pad the body's +y axis points north. The pair A (at +y,
         // 150 N for 2 s) and B (at -y, 100 N for 1 s) turns the nose toward -y: the rocket flies
         // and lands south of the pad. A like pair (both 150 N for 2 s) flies straight up.
         auto fly = [](double thrustB, double burnB) {
-            FlightSetup s = setupOf(clustered(1, 1.0), test::constantThrustMotor(150, 2, 0.1, 0.2));
-            MountedMotor a = s.motors.front(), b = a;
-            b.motor = test::constantThrustMotor(thrustB, burnB, 0.1, 0.2);
-            a.setInstances({{0.02, 0}});
-            b.setInstances({{-0.02, 0}});
-            s.motors = {a, b};
-            return simulateFlight(s);
+            return simulateFlight(pairOnY(test::constantThrustMotor(150, 2, 0.1, 0.2),
+                                          test::constantThrustMotor(thrustB, burnB, 0.1, 0.2), 0.02));
         };
         const FlightResult unlike = fly(100, 1);
         const FlightResult like = fly(150, 2);
