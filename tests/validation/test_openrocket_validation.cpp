@@ -123,33 +123,62 @@ const std::set<std::pair<QString, QString>> kHeld = {
 };
 constexpr int kHeldCount = 56;
 
-// Flights Loft flies completely that are still not held, and why (shown in their table).
-const std::map<std::pair<QString, QString>, QString> kNotHeldWhy = {
-    // Everything else within the targets; the optimum ejection delay (burnout to the apogee the
-    // stack would coast to unseparated) is not: OpenRocket stored 4.84 s, Loft's is 5.60 s. The
-    // same stack on the same C6 motor gets 5.63 s and 5.70 s in OpenRocket's Simulations 4 and 5
-    // (Loft 5.60 s in all three: the delay does not depend on the charge); why this flight's,
-    // whose charge fires 0.5 s before apogee, is shorter is not explained.
+// Flights Loft flies completely that are still not held, and why (shown in their table); the one
+// home of those reasons. `branches`: what their separated stages get and why (under the
+// Separated stages table, with Loft's tumble time where the branch tumbled). `axialThrust`: the
+// flight is flown again with every motor's thrust on the axis (withAxialThrust, `loft-cli
+// --axial-thrust`), and its apogee against OpenRocket's ends the reason. `optimumCoast`: the
+// flight is flown again as OpenRocket's optimum coast (below), and Loft's delay so ends it.
+struct NotHeld {
+    QString why, branches;
+    bool axialThrust = false, optimumCoast = false;
+};
+// What both Pods--powered flights' separated boosters meet (issue 11, read in OpenRocket 24.12's
+// BarrowmanCalculator, not copied): its pitch damping multiplier takes the CG's x from the FULL
+// rocket's nose tip (0.755 m for this booster) in x^4 + (L - x)^4 with L the booster's own body
+// length (~0.1 m), about 1e4 times a self-consistent value, and the damping moment is clamped to
+// the static moment's size. So OpenRocket's unstable booster keeps its nose forward (stored angle
+// of attack under 0.2 rad until its tumble event), where Loft's turns broadside within 0.15 s of
+// the separation (Unpowered Pods: 0.2 deg at 0.86 s, 96 deg at 1.00 s), as a body of ~3e-5 kg m^2 unstable at 24 m/s does (divergence rate
+// sqrt(M_alpha / I) about 50 /s): OpenRocket's artifact, so these rows are not targets.
+const QString kPodsBoosterDamping =
+    "OpenRocket's booster (unstable) keeps its nose forward until its tumble event, because its pitch damping "
+    "takes the CG's position from the full rocket's nose tip (0.755 m) with the booster's own ~0.1 m length, "
+    "about 10^4 times too strong, clamped to the static moment; Loft's turns broadside within 0.15 s of the "
+    "separation, as an unstable body of its inertia does, and so climbs less";
+const std::map<std::pair<QString, QString>, NotHeld> kNotHeldWhy = {
+    // Apogee, maximum velocity and time to apogee within the targets (-0.3 %, +0.0 %, +0.9 %);
+    // the optimum ejection delay is not, by definition: Loft's is burnout to the apogee the
+    // stack coasts to unseparated (the delay that would fire at apogee: a later charge would
+    // separate the payload later too), OpenRocket's (its OptimumCoastListener ignores the
+    // recovery deployments and ends at apogee, read, not copied) keeps this charge's separation
+    // at 4.86 s and coasts the payload alone. Flown that way Loft's delay is OpenRocket's to
+    // 0.01 s (measured 4.83 s against 4.84 s; Simulations 4 and 5, whose charges fire later:
+    // 5.62 and 5.615 s against 5.63 and 5.70 s). Not held: the held set holds the optimum delay
+    // too, and an exemption for one flight would be a second list; Loft's definition stays.
     {{"Deployable payload.ork", "Simulation 3 - too short delay"},
-     "optimum ejection delay 5.60 s against OpenRocket's 4.84 s (its Simulations 4 and 5, same stack and motor: 5.63 and 5.70 s), not explained"},
-    // Its booster's B6-0 and the two A3-4 in pods at +-120 deg now fly as their own motors, one
-    // in each pod (issue 11: each motor at its place, its thrust's moment in the flight): with
-    // them the flight came short (-20.7 %) or tumbled, where it flew on the folded motor before.
-    // Which of the per-pod thrust moment, the separation at the stage's first burnout
-    // (OpenRocket 0.86 s) and the pods' roll is off is not found yet.
+     {"optimum ejection delay: Loft's coasts the unseparated stack (the delay that fires at apogee), OpenRocket's "
+      "coasts the payload from this charge's separation with the deployment suppressed (its OptimumCoastListener)",
+      {}, false, true}},
+    // Its booster's B6-0 and the two A3-4 in pods at +-120 deg fly as their own motors, one in
+    // each pod, the pair's thrust off the axis: its moment pitches the rocket over during the
+    // boost (angle of attack up to 11 deg, 5.9 m east at the separation against OpenRocket's
+    // 0.7 m). OpenRocket does not model off-center thrust (its maintainer, PR #3122).
     {{"Pods--powered with recovery deployment.ork", "Powered Pods with Recovery Devices"},
-     "flown with its pods' own motors (each at its pod, its thrust's moment included) it misses; not yet explained"},
-    // The stack flies (sets of 1 or 2 fins take eq. 3.52 at the flight's cross-flow direction,
-    // rolled as OpenRocket's rocket starts: its apogee within 0.2 %), but the separated booster's
-    // branch climbs to 22.4 m against OpenRocket's 30.2 m (the 10 % branch target): not explained.
+     {"OpenRocket does not model off-center thrust (openrocket PR #3122)",
+      "the booster separates at 0.86 s while its pods' A3-4 burn (to 1.01 s) and flies on to the ground after "
+      "tumbling; " + kPodsBoosterDamping,
+      true}},
     {{"Pods--powered with recovery deployment.ork", "Unpowered Pods"},
-     "the stack within target, the separated booster's apogee 22.4 m against OpenRocket's 30.2 m (-26 %), not yet explained"},
+     {"the stack within target; its separated booster's apogee is OpenRocket's pitch-damping artifact (Separated stages)",
+      kPodsBoosterDamping}},
 };
 
 struct Flight {
     QString file, sim, status, orMotors, loftMotor;
     bool gated = false, flown = false;
     QString why;         // why not gated / why it failed
+    QString branchWhy;   // what its separated stages get and why (kNotHeldWhy)
     bool singleStage = true;
     double orApogee = NAN, apogee = NAN, orVmax = NAN, vmax = NAN, orTapo = NAN, tapo = NAN;
     double orAcc = NAN, acc = NAN, orFlight = NAN, flightTime = NAN, orGround = NAN, ground = NAN;
@@ -161,7 +190,8 @@ struct Flight {
     // Each separated branch: its name and apogee, Loft's and the stored series' (OpenRocket
     // flies its branches as a stack: the part that separated last is stored first after the
     // main branch, so Loft's i-th separated branch is OpenRocket's (n - i)-th).
-    struct Branch { QString name; double orApogee = NAN, apogee = NAN; };
+    // tumble_s: Loft's "tumble" event (NaN: none); axialApogee: with withAxialThrust (NaN: not flown).
+    struct Branch { QString name; double orApogee = NAN, apogee = NAN, tumble_s = NAN, axialApogee = NAN; };
     std::vector<Branch> branches;
     // Liftoff state (issue 11 section 4): OpenRocket's mass and CG at its first data point and CP
     // at its first point with an angle of attack under 5 deg, Loft's `stability` there.
@@ -396,8 +426,11 @@ Flight fly(const QString& path, const QMap<QString, QString>& row)
         why << "listed as held, but the importer reports parts Loft does not model";
     for (const auto& n : f.notModelled)
         why << QString::fromStdString(n);
-    if (const auto it = kNotHeldWhy.find({out.file, out.sim}); it != kNotHeldWhy.end())
-        why << it->second;
+    const auto notHeld = kNotHeldWhy.find({out.file, out.sim});
+    if (notHeld != kNotHeldWhy.end()) {
+        why << notHeld->second.why;
+        out.branchWhy = notHeld->second.branches;
+    }
     if (f.motor)
         out.loftMotor = QString::fromStdString(f.motor->designation);
     try {
@@ -443,7 +476,29 @@ Flight fly(const QString& path, const QMap<QString, QString>& row)
                 Flight::Branch b{QString::fromStdString(r.branches[i].branchName), NAN, top};
                 if (s.branchApogees_m.size() == n + 1)
                     b.orApogee = s.branchApogees_m[n - i];
+                for (const FlightEvent& e : r.branches[i].events)
+                    if (e.type == "tumble")
+                        b.tumble_s = e.time_s;
                 out.branches.push_back(b);
+            }
+            if (notHeld != kNotHeldWhy.end() && notHeld->second.optimumCoast) {
+                // OpenRocket's optimum coast: no recovery device opens, the separations stay.
+                const FlightResult c = simulateFlight(
+                    withEveryBody(setup, [](FlightSetup& body) { body.recovery.clear(); }));
+                if (c.ok())
+                    why << QString("Loft's %1 s against OpenRocket's %2 s; flown as OpenRocket's optimum coast Loft's is %3 s")
+                               .arg(num(out.delay, 2), num(out.orDelay, 2), num(c.timeToApogee_s - r.burnoutTime_s, 2));
+            }
+            if (notHeld != kNotHeldWhy.end() && notHeld->second.axialThrust) {
+                const FlightResult a = simulateFlight(withAxialThrust(setup));
+                if (a.ok()) {
+                    why << QString("with `--axial-thrust` Loft gives %1 m (%2)")
+                               .arg(num(a.apogee_m), pct(rel(a.apogee_m, out.orApogee)));
+                    for (size_t i = 0; i < a.branches.size() && i < out.branches.size(); ++i)
+                        out.branches[i].axialApogee = a.branches[i].apogee_m;
+                } else {
+                    why << QString("with `--axial-thrust` Loft: ") + QString::fromStdString(a.failureMessage);
+                }
             }
         }
     } catch (const InputError& e) {
@@ -801,6 +856,23 @@ void TestOpenRocketValidation::flightsMatchOpenRocket()
                 << (std::isfinite(r) ? (met ? "yes" : "**no**") : "–") << " |\n";
         }
     out << "\n";
+    // Why the separated stages of flights not held get what they get (kNotHeldWhy).
+    bool branchNotes = false;
+    for (const Flight& f : flights)
+        for (const Flight::Branch& b : f.branches) {
+            if (f.branchWhy.isEmpty())
+                continue;
+            branchNotes = true;
+            out << "- *" << f.file << "* / " << f.sim << ", " << b.name << ": " << f.branchWhy;
+            if (std::isfinite(b.tumble_s))
+                out << " (Loft's tumble event at " << num(b.tumble_s, 2) << " s)";
+            if (std::isfinite(b.axialApogee))
+                out << "; with `--axial-thrust` " << num(b.axialApogee) << " m (" << pct(rel(b.axialApogee, b.orApogee))
+                    << ")";
+            out << ".\n";
+        }
+    if (branchNotes)
+        out << "\n";
 
     out << liftoffTable(flights) << driftTable(flights);
 
