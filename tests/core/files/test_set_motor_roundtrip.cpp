@@ -84,17 +84,19 @@ void checkRoundTrip(const char* file, const char* simulation, const char* setEle
     const FlightResult b = fly(back, &thrustBack);
     QVERIFY(thrust > 0);
     LOFT_COMPARE_REL(thrustBack, thrust, 1e-12);
-    // Not bit for bit: a staged design without set motors differs after the same round trip
-    // (Two stage high power rocket.ork, measured: apogee 6e-7, flight time 8e-7). Since the
-    // merges of 2026-12-17 the bodies holding sets of 1 or 2 fins (whose normal force now
-    // depends on the roll) fly more differently read back: Parallel booster to 2e-12 up to the
-    // separation, then apogee 1123.889 against 1123.979 m (8e-5), flight time 224.833 against
-    // 224.856 s (1.0e-3), the booster's branch apogee 346.280 against 346.224 m (1.6e-4); the
-    // pods' flight apogee 1.5e-6, flight time 13.858 against 13.842 s (1.1e-3). The two
-    // set-ups after the separation give the same mass, thrust, wind and aerodynamic
-    // coefficients to 12 digits, so this looks like a flight that amplifies last-bit
-    // differences, not a datum the .loft loses; not proven, so the bounds are 2e-3, not the
-    // 1e-6 and 1e-4 they were (said in the closing note of 2026-12-17).
+    // Not bit for bit: the .loft writes 15 significant digits in file units, so the set-ups read
+    // back differ in their last bits (Parallel booster's stack after the separation: dry mass
+    // 0.52752678380666107 against ...129 kg), and these flights amplify last-bit differences of
+    // any input to the integrator's tolerance and beyond: measured at the default rtol 1e-4, the
+    // round trip moves Parallel booster's apogee 8e-5, its flight time 1.0e-4, its
+    // booster's branch apogee 1.6e-4, and the pods' flight time 1.1e-3 (13.858 against
+    // 13.842 s); the flight of the imported design alone, its dry mass multiplied by 1 + 1e-14
+    // (no round trip), moves them as much: 1.3e-5, 7.5e-5, 2.6e-4 and 1.1e-3 (issue 11, pods
+    // branch). The pods' flight time is the most sensitive: its parachutes open 5.35 s after an
+    // apogee near zero airspeed, falling at 31.8 m/s, and 70 mm of altitude there is 14 ms
+    // under the canopy. So the .loft loses no datum; the bounds are what a last-bit change of
+    // the set-up gives, 2e-3 (Two stage high power rocket.ork, no set motors: 1.8e-5 apogee for
+    // the same 1e-14 perturbation).
     LOFT_COMPARE_REL(b.apogee_m, a.apogee_m, 2e-3);
     LOFT_COMPARE_REL(b.flightTime_s, a.flightTime_s, 2e-3);
     QCOMPARE(b.events.size(), a.events.size());
@@ -111,8 +113,7 @@ class TestSetMotorRoundTrip : public QObject {
     Q_OBJECT
 private slots:
     void boosterSetMotors() { checkRoundTrip("Parallel booster staging.ork", "Simulation 1", "boosterset"); }
-    // The pods' two A10-3 beside the booster's B6-4 (the file's powered-pods simulations tumble
-    // in Loft today, docs/validation.md, and a tumbling flight amplifies any difference).
+    // The pods' two A10-3 beside the booster's B6-4.
     void podMotors() { checkRoundTrip("Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]", "podset"); }
 };
 
