@@ -9,8 +9,9 @@ namespace loft {
 
 struct FlightEvent {
     // "launch", "rail_exit", "ignition", "burnout", "separation", "apogee", "deployment",
-    // "tumble" (a separated part whose angle of attack passed the tumble angle under power: it
-    // flies on, where the main branch's flight fails as FlightFailure::Tumbled), "ground_hit"
+    // "tumble" (a separated part whose angle of attack passed the tumble angle under power, at
+    // the end of the step where it is seen: it flies on, where the main branch's flight fails as
+    // FlightFailure::Tumbled), "ground_hit"
     std::string type;
     // The recovery device for "deployment"; the stage for "ignition", "separation" and, in a
     // staged flight, "burnout"; else empty.
