@@ -166,6 +166,23 @@ private slots:
         QCOMPARE(r.texts.at("flight@message"), f.result.failureMessage);
     }
 
+    // A separated part whose flight failed says so in its <branch>; one that flew has no failure.
+    void failedBranchReport()
+    {
+        Flown f = flyExample();
+        FlightResult booster;
+        booster.branchName = "Booster";
+        booster.failure = FlightFailure::Timeout;
+        booster.failureMessage = "the flight had not ended after 0.1 s";
+        f.result.branches = {booster};
+        const ReportReadBack r = readReportXml(reportOf(f));
+        QCOMPARE(r.texts.at("flight@ok"), std::string("true"));
+        QVERIFY(!r.texts.count("flight/branches/branch[0]@failure"));
+        QCOMPARE(r.texts.at("flight/branches/branch[1]@name"), std::string("Booster"));
+        QCOMPARE(r.texts.at("flight/branches/branch[1]@failure"), std::string("timeout"));
+        QCOMPARE(r.texts.at("flight/branches/branch[1]@message"), booster.failureMessage);
+    }
+
     void readerRejects_data()
     {
         QTest::addColumn<QString>("xml");
