@@ -248,6 +248,13 @@ void DesignDocument::setSimulations(const std::vector<SimulationCase>& list, int
     resolveMotor();
 }
 
+void DesignDocument::setConfigurationState(const ConfigurationState& state)
+{
+    Batch batch(this, ChangeConfigurations | ChangeMotor | ChangeMass);
+    state.applyTo(*design_);
+    resolveMotor();
+}
+
 void DesignDocument::setSimulationResults(const std::string& name, const SavedFlightResults& results)
 {
     for (SimulationCase& c : design_->simulations)

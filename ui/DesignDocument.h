@@ -10,6 +10,7 @@
 // The resolved motor of Design::motorRef is cached here (resolving reads a file or the library),
 // so that views can show stability with the motor on every edit without disk access.
 #include "ComponentPath.h"
+#include "ConfigurationState.h"
 #include "PropertyTarget.h"
 #include "model/Design.h"
 #include "motor/Motor.h"
@@ -84,6 +85,9 @@ public:
     // The results of each entry are kept across this (an undo of a list edit does not bring back
     // older results): an entry of a name the current list has takes the current entry's.
     void setSimulations(const std::vector<SimulationCase>& list, int active);
+    // The named motor configurations, each mount's motors in them and the configuration each
+    // simulation flies (ConfigurationState.h); what the design flies changes with them.
+    void setConfigurationState(const ConfigurationState& state);
     // Loft's last results of the simulation named `name` (nothing if there is none): not an edit
     // (no undo step, no flight input changes) but saved with the design, so the design counts as
     // modified until it is saved.

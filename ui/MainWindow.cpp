@@ -11,6 +11,7 @@
 #include "flight/SimulationsPage.h"
 #include "montecarlo/MonteCarloPanel.h"
 #include "motors/MotorBrowser.h"
+#include "motors/MotorConfigurationsDialog.h"
 #include "motors/MotorImportDialog.h"
 #include "PreferencesDialog.h"
 #include "editor/PropertyEditor.h"
@@ -212,6 +213,9 @@ void MainWindow::buildMenus()
         if (!doc_->design().motorRef.empty())
             doc_->undoStack()->push(new SetMotorCommand(doc_, std::string()));
     });
+    motor->addSeparator();
+    motor->addAction(tr("Motor &configurations\u2026"), this,
+                     [this] { MotorConfigurationsDialog::showFor(doc_, this); });
 
     QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
     sim->addAction(tr("&Run flight"), this, [this] {

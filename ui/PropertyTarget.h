@@ -16,6 +16,7 @@ enum DocumentChange : unsigned {
     ChangeSigma = 1u << 13,     // a standard deviation only (no effect on a nominal flight)
     ChangeSimulations = 1u << 14,  // the simulations list (names, entries, the active one)
     ChangeSimulationResults = 1u << 15,  // Loft's last results of a simulation (no flight input)
+    ChangeConfigurations = 1u << 16,  // the named motor configurations (ConfigurationState.h)
     ChangeEverything = 0xffffffffu,
 };
 

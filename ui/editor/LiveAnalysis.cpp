@@ -2,6 +2,7 @@
 
 #include "model/InnerParts.h"
 #include "model/MassComponent.h"
+#include "model/MotorConfigurations.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
 #include "model/Simulations.h"
@@ -18,7 +19,7 @@ namespace loft::ui {
 namespace {
 // Flags after which the numbers shown can differ (names and sigmas change nothing here).
 constexpr unsigned kRelevant = ChangeGeometry | ChangeMass | ChangeAero | ChangeTree | ChangeMotor
-                               | ChangeDocument | ChangeSimulations;
+                               | ChangeDocument | ChangeSimulations | ChangeConfigurations;
 } // namespace
 
 std::vector<InternalPart> collectInternalParts(const Rocket& rocket)
@@ -64,6 +65,8 @@ LiveAnalysis::LiveAnalysis(DesignDocument* doc, QObject* parent) : QObject(paren
     connect(doc, &DesignDocument::changed, this, [this](unsigned flags) {
         if (flags & (ChangeMotor | ChangeSimulations | ChangeDocument | ChangeTree))
             configMotorRead_ = false;  // a motor, a mount or the list changed: read it again
+        if (flags & (ChangeMotor | ChangeSimulations | ChangeDocument | ChangeTree | ChangeConfigurations))
+            configStagesRead_ = false;
         if (flags & kRelevant)
             recompute();
     });
@@ -84,7 +87,28 @@ void LiveAnalysis::setConfiguration(int simulation)
         return;
     configuration_ = simulation;
     configMotorRead_ = false;
+    named_.reset();  // the simulation's own configuration
+    configStagesRead_ = false;
     recompute();
+}
+
+void LiveAnalysis::setNamedConfiguration(std::optional<std::string> name)
+{
+    if (name == named_)
+        return;
+    named_ = std::move(name);
+    configStagesRead_ = false;
+    recompute();
+}
+
+std::string LiveAnalysis::shownConfiguration() const
+{
+    const Design& d = doc_->design();
+    if (named_ && (named_->empty() || findConfiguration(d, *named_)))
+        return *named_;
+    const bool active = configuration_ < 0 || configuration_ == d.activeSimulation
+                        || configuration_ >= static_cast<int>(d.simulations.size());
+    return active ? d.configuration : d.simulations[static_cast<size_t>(configuration_)].configuration;
 }
 
 const Motor* LiveAnalysis::configurationMotor(QString* error)
@@ -114,11 +138,20 @@ void LiveAnalysis::recompute()
     timer.start();
     DesignAnalysis a;
     a.mach = analysis_.mach;
-    const Rocket& rocket = doc_->rocket();
+    const Rocket& edited = doc_->rocket();
     try {
-        a.geometry = buildGeometry(rocket);
+        a.geometry = buildGeometry(edited);
         a.hasGeometry = true;
-        a.internals = collectInternalParts(rocket);
+        a.internals = collectInternalParts(edited);
+        // The rocket the shown configuration flies (the edited one as built).
+        const std::string config = shownConfiguration();
+        std::optional<Design> flown;
+        if (!config.empty()) {
+            Design chosen(doc_->design());
+            chosen.configuration = config;
+            flown = configuredDesign(chosen);
+        }
+        const Rocket& rocket = flown ? *flown->rocket : edited;
         const MassProperties* motorPtr = nullptr;
         QString motorError;
         const Motor* aftMotor = configurationMotor(&motorError);
@@ -139,8 +172,25 @@ void LiveAnalysis::recompute()
         // Every stack the flight flies as, each with its own loaded motors; the full stack's
         // numbers are the panel's.
         std::vector<const Motor*> upper;
-        for (size_t i = 0; i + 1 < rocket.childCount(); ++i)
-            upper.push_back(doc_->stageMotor(i));
+        if (flown) {
+            if (!configStagesRead_) {
+                configStagesRead_ = true;
+                configStageMotors_.clear();
+                configStagesError_.clear();
+                try {
+                    configStageMotors_ = resolveStageMotors(*flown);
+                } catch (const InputError& e) {
+                    configStagesError_ = QString::fromStdString(e.what());
+                }
+            }
+            if (!configStagesError_.isEmpty())
+                throw InputError({"", 0, "motor"}, configStagesError_.toStdString());
+            for (const std::optional<Motor>& m : configStageMotors_)
+                upper.push_back(m ? &*m : nullptr);
+        } else {
+            for (size_t i = 0; i + 1 < rocket.childCount(); ++i)
+                upper.push_back(doc_->stageMotor(i));
+        }
         a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0);
         if (!a.stacks.empty() && a.stacks.front().error.empty())
             a.stability = a.stacks.front().report;

@@ -9,11 +9,15 @@
 // staged rocket's upper stages carry their own motors, and each stack above a separation is
 // computed too (stacks).
 //
-// The motor configuration (setConfiguration): the numbers are those of one simulation of the
-// design's list with its own motor in the aft-most stage's mount (Loft's counterpart of
-// OpenRocket's flight configurations: the list holds each configuration's motor; the upper
-// stages' motors are the rocket's, shared by every simulation). Choosing one changes nothing in
-// the design; -1 (the default) follows the active simulation.
+// The simulation shown (setConfiguration; the name is older than the named configurations): the
+// numbers are those of one simulation of the design's list with its own motor in the aft-most
+// stage that flies. Choosing one changes nothing in the design; -1 (the default) follows the
+// active simulation.
+//
+// The named motor configuration (setNamedConfiguration, model/MotorConfiguration.h): the numbers
+// are those of configuredDesign of it (its switched-off stages removed, its mounts' motors in
+// place; the simulation's motor in the aft-most stage that flies), by default the configuration
+// the shown simulation flies. The geometry (the profile) stays the edited rocket's.
 #include "DesignDocument.h"
 #include "aero/Stability.h"
 #include "model/Assembly.h"
@@ -23,6 +27,7 @@
 #include <QString>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace loft::ui {
@@ -67,6 +72,13 @@ public:
     // the list (after a simulation is deleted) falls back to the active one.
     void setConfiguration(int simulation);
     int configuration() const { return configuration_; }
+    // The named configuration shown: a name, "" for the design as built, nullopt (the default,
+    // and after setConfiguration) for the one the shown simulation flies. A name the design no
+    // longer has falls back to the simulation's.
+    void setNamedConfiguration(std::optional<std::string> name);
+    const std::optional<std::string>& namedConfiguration() const { return named_; }
+    // The configuration the numbers are for ("" : as built).
+    std::string shownConfiguration() const;
 
 signals:
     void updated();
@@ -84,6 +96,12 @@ private:
     bool configMotorRead_ = false;
     std::optional<Motor> configMotor_;
     QString configMotorError_;
+    std::optional<std::string> named_;
+    // The upper stages' motors of the shown named configuration, read once (cleared as above and
+    // by every configuration edit).
+    bool configStagesRead_ = false;
+    std::vector<std::optional<Motor>> configStageMotors_;
+    QString configStagesError_;
 };
 
 // The drawable inner parts of a rocket (absolute positions).

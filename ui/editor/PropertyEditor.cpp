@@ -28,19 +28,18 @@
 
 namespace loft::ui {
 
-namespace {
-bool hasSigma(Quantity q)
-{
-    return q != Quantity::Count && q != Quantity::Flag && q != Quantity::Choice;
-}
-
-// "power_series" -> "Power series"
 QString prettyChoice(const std::string& s)
 {
     QString t = QString::fromStdString(s).replace('_', ' ');
     if (!t.isEmpty())
         t[0] = t[0].toUpper();
     return t;
+}
+
+namespace {
+bool hasSigma(Quantity q)
+{
+    return q != Quantity::Count && q != Quantity::Flag && q != Quantity::Choice;
 }
 
 // Values that only matter for one setting of another property of the same set.

@@ -36,6 +36,9 @@ class LiftSlopeTableEditor;
 class StageMotorEditor;
 class QuantityField;
 
+// A choice's file name as a form shows it: "power_series" -> "Power series".
+QString prettyChoice(const std::string& s);
+
 class PropertyEditor : public QWidget {
     Q_OBJECT
 public:

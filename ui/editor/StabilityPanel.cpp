@@ -18,6 +18,7 @@
 #include <QSettings>
 #include <QSlider>
 
+#include <algorithm>
 #include <cmath>
 
 namespace loft::ui {
@@ -67,14 +68,25 @@ StabilityPanel::StabilityPanel(LiveAnalysis* analysis, QWidget* parent)
     upper_->setSuffix(tr(" cal"));
     upper_->setValue(QSettings().value("stability/upperWarning", 3.0).toDouble());
 
-    configuration_ = new QComboBox(this);
-    configuration_->setObjectName(QStringLiteral("configuration"));
-    configuration_->setToolTip(tr("The simulation whose motor configuration the numbers are for (its motor in "
-                                  "the aft-most mount); the design and its active simulation do not change"));
-    configuration_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    configuration_->setMinimumContentsLength(12);
-    configurationLabel_ = new QLabel(tr("Configuration"), this);
-    form->addRow(configurationLabel_, configuration_);
+    // The two choices above the numbers: which simulation's motor, which named configuration.
+    auto choice = [this, form](const char* name, const QString& label, const QString& tip, QLabel** labelOut) {
+        auto* box = new QComboBox(this);
+        box->setObjectName(QString::fromLatin1(name));
+        box->setToolTip(tip);
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(12);
+        *labelOut = new QLabel(label, this);
+        form->addRow(*labelOut, box);
+        return box;
+    };
+    configuration_ = choice("configuration", tr("Simulation"),
+                            tr("The simulation whose motor the numbers are for (its motor in the aft-most stage "
+                               "that flies); the design and its active simulation do not change"),
+                            &configurationLabel_);
+    named_ = choice("namedConfiguration", tr("Configuration"),
+                    tr("The motor configuration the numbers are for: which stages fly and each mount's motor "
+                       "(Motor \u2192 Motor configurations); the design does not change"),
+                    &namedLabel_);
     form->addRow(tr("Motor"), motor_);
     form->addRow(tr("Mass"), mass_);
     form->addRow(tr("CG"), cg_);
@@ -133,9 +145,14 @@ StabilityPanel::StabilityPanel(LiveAnalysis* analysis, QWidget* parent)
     });
     connect(configuration_, QOverload<int>::of(&QComboBox::activated), this, [this](int item) {
         analysis_->setConfiguration(configuration_->itemData(item).toInt());
+        refreshConfigurations();  // the configuration follows the chosen simulation's
+    });
+    connect(named_, QOverload<int>::of(&QComboBox::activated), this, [this](int item) {
+        analysis_->setNamedConfiguration(named_->itemData(item).toString().toStdString());
+        refreshConfigurations();
     });
     connect(analysis->document(), &DesignDocument::changed, this, [this](unsigned flags) {
-        if (flags & (ChangeSimulations | ChangeMotor | ChangeDocument))
+        if (flags & (ChangeSimulations | ChangeMotor | ChangeDocument | ChangeConfigurations))
             refreshConfigurations();
     });
     refreshConfigurations();
@@ -214,6 +231,23 @@ void StabilityPanel::refreshConfigurations()
     const bool several = n > 1;
     configuration_->setVisible(several);
     configurationLabel_->setVisible(several);
+
+    // "as built" and every named configuration; the simulation's own is marked.
+    const std::string& simulations = shown < 0 || shown == d.activeSimulation
+                                         ? d.configuration
+                                         : d.simulations[static_cast<size_t>(shown)].configuration;
+    const std::string now = analysis_->shownConfiguration();
+    named_->clear();
+    named_->addItem(tr("as built"), QString());
+    for (const MotorConfiguration& c : d.configurations)
+        named_->addItem(QString::fromStdString(c.name), QString::fromStdString(c.name));
+    for (int i = 0; i < named_->count(); ++i)
+        if (named_->itemData(i).toString().toStdString() == simulations)
+            named_->setItemText(i, named_->itemText(i) + tr(" (simulation's)"));
+    named_->setCurrentIndex(std::max(0, named_->findData(QString::fromStdString(now))));
+    const bool named = !d.configurations.empty();
+    named_->setVisible(named);
+    namedLabel_->setVisible(named);
 }
 
 QString StabilityPanel::stackText(int row, int column) const

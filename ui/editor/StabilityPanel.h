@@ -9,7 +9,11 @@
 // design cannot fly, e.g. without a motor). With several simulations in the design's list, a
 // "Configuration" choice above the numbers shows them for one simulation's motor configuration
 // (LiveAnalysis::setConfiguration: its motor in the aft-most mount), without changing the design
-// or the active simulation; it starts at, and is marked, the active one.
+// or the active simulation; it starts at, and is marked, the active one. With named motor
+// configurations (model/MotorConfiguration.h), a "Configuration" choice ("as built" and every
+// named one; LiveAnalysis::setNamedConfiguration) shows the numbers of configuredDesign of it:
+// its stages that fly, each mount's motor in it. It starts at, and marks, the one the chosen
+// simulation flies; choosing a simulation goes back to that simulation's configuration.
 #include "editor/LiveAnalysis.h"
 
 #include <QWidget>
@@ -44,6 +48,9 @@ public:
     // The motor configuration choice: one item per simulation of the design's list (item data:
     // its index); hidden for a design of one simulation.
     QComboBox* configurationBox() const { return configuration_; }
+    // The named motor configuration choice: "as built" (item data "") and each of the design's
+    // configurations (item data: its name); hidden for a design without any.
+    QComboBox* namedConfigurationBox() const { return named_; }
     QString stackText(int row, int column) const;
     void setLiveFlight(LiveFlight* live);
     // The live prediction's shown text: "apogee", "max_velocity", "rail_exit_velocity",
@@ -66,6 +73,8 @@ private:
     QLabel* motor_;
     QComboBox* configuration_;
     QLabel* configurationLabel_;
+    QComboBox* named_;
+    QLabel* namedLabel_;
     QLabel* machLabel_;
     QSlider* machSlider_;
     QDoubleSpinBox* upper_;

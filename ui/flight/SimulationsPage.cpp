@@ -2,14 +2,17 @@
 
 #include "flight/SimulationRunner.h"
 #include "widgets/UnitSystem.h"
+#include "commands/SetConfigurationsCommand.h"
 #include "commands/SetSimulationsCommand.h"
 #include "io/LoftFile.h"
+#include "model/MotorConfigurations.h"
 #include "model/Simulations.h"
+#include "motors/MotorConfigurationsDialog.h"
 #include "motor/Motor.h"
 #include "sim/FlightSummaryFields.h"
 
+#include <QComboBox>
 #include <QCryptographicHash>
-
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -20,6 +23,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace loft::ui {
@@ -70,7 +74,7 @@ std::string SimulationsPage::inputsDigest(const Design& d, int index)
 SimulationsPage::SimulationsPage(DesignDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc)
 {
     table_ = new QTableWidget(0, ColumnCount, this);
-    table_->setHorizontalHeaderLabels({tr("Simulation"), tr("Motor"), tr("Status"), tr("Apogee"),
+    table_->setHorizontalHeaderLabels({tr("Simulation"), tr("Motor"), tr("Configuration"), tr("Status"), tr("Apogee"),
                                        tr("Max velocity"), tr("Time to apogee"), tr("Optimum delay"),
                                        tr("Ground hit velocity")});
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -87,6 +91,9 @@ SimulationsPage::SimulationsPage(DesignDocument* doc, QWidget* parent) : QWidget
     rename_ = new QPushButton(tr("Rename\u2026"), this);
     activate_ = new QPushButton(tr("Make active"), this);
     activate_->setToolTip(tr("The active simulation is the one the Launch conditions and Flight pages edit and fly"));
+    configurations_ = new QPushButton(tr("Motor configurations\u2026"), this);
+    configurations_->setToolTip(tr("The design's named motor configurations: which stages fly and which motor "
+                                   "each mount holds"));
     note_ = new QLabel(tr("The active simulation (\u25cf) is the one the Launch conditions and Flight pages edit. "
                           "Double-click a row to make it active."),
                        this);
@@ -96,6 +103,7 @@ SimulationsPage::SimulationsPage(DesignDocument* doc, QWidget* parent) : QWidget
     for (QPushButton* b : {run_, runAll_, add_, remove_, rename_, activate_})
         buttons->addWidget(b);
     buttons->addStretch(1);
+    buttons->addWidget(configurations_);
     auto* l = new QVBoxLayout(this);
     l->addLayout(buttons);
     l->addWidget(note_);
@@ -107,6 +115,7 @@ SimulationsPage::SimulationsPage(DesignDocument* doc, QWidget* parent) : QWidget
     connect(remove_, &QPushButton::clicked, this, &SimulationsPage::removeSelected);
     connect(rename_, &QPushButton::clicked, this, &SimulationsPage::askRenameSelected);
     connect(activate_, &QPushButton::clicked, this, [this] { activateRow(selectedRow()); });
+    connect(configurations_, &QPushButton::clicked, this, [this] { MotorConfigurationsDialog::showFor(doc_, this); });
     connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) { activateRow(row); });
     connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
         const int row = selectedRow();
@@ -123,6 +132,51 @@ SimulationsPage::SimulationsPage(DesignDocument* doc, QWidget* parent) : QWidget
 SimulationsPage::~SimulationsPage()
 {
     waitForFinished();
+}
+
+void SimulationsPage::refreshConfigurationChoice(int row, const std::string& flown)
+{
+    const Design& d = doc_->design();
+    auto* box = new QComboBox;
+    box->addItem(tr("as built"), QString());
+    for (const MotorConfiguration& c : d.configurations)
+        box->addItem(QString::fromStdString(c.name), QString::fromStdString(c.name));
+    const int at = box->findData(QString::fromStdString(flown));
+    box->setCurrentIndex(std::max(at, 0));
+    box->setEnabled(!d.configurations.empty());
+    box->setToolTip(d.configurations.empty()
+                        ? tr("The design has no named motor configurations (Motor configurations\u2026)")
+                        : tr("The motor configuration this simulation flies"));
+    connect(box, QOverload<int>::of(&QComboBox::activated), this,
+            [this, row, box](int i) { setRowConfiguration(row, box->itemData(i).toString()); });
+    table_->setCellWidget(row, ConfigurationCol, box);
+}
+
+QComboBox* SimulationsPage::configurationChoice(int row) const
+{
+    return qobject_cast<QComboBox*>(table_->cellWidget(row, ConfigurationCol));
+}
+
+bool SimulationsPage::setRowConfiguration(int row, const QString& configuration)
+{
+    const Design& d = doc_->design();
+    const std::string name = configuration.toStdString();
+    if (row < 0 || row >= static_cast<int>(d.simulations.size()) || (!name.empty() && !findConfiguration(d, name)))
+        return false;
+    const std::string& now = row == d.activeSimulation ? d.configuration : d.simulations[static_cast<size_t>(row)].configuration;
+    if (now == name)
+        return false;
+    const QString sim = QString::fromStdString(d.simulations[static_cast<size_t>(row)].name);
+    return editConfigurations(doc_,
+                              name.empty() ? tr("%1 flies the design as built").arg(sim)
+                                           : tr("%1 flies configuration %2").arg(sim, configuration),
+                              [&](Design& copy) {
+                                  if (row == copy.activeSimulation)
+                                      copy.configuration = name;
+                                  else
+                                      copy.simulations[static_cast<size_t>(row)].configuration = name;
+                                  return true;
+                              });
 }
 
 int SimulationsPage::selectedRow() const
@@ -166,6 +220,7 @@ void SimulationsPage::refresh()
         const QStringList cells{
             name,
             motorName(shown),
+            QString(),  // the configuration choice below
             status,
             valueText(ok, rec.value("apogee_m"), o.apogee_m, Quantity::Length, LengthScale::Distance),
             valueText(ok, rec.value("max_velocity_mps"), o.maxVelocity_mps, Quantity::Speed, LengthScale::Part),
@@ -183,6 +238,7 @@ void SimulationsPage::refresh()
             f.setBold(r == d.activeSimulation);
             item->setFont(f);
         }
+        refreshConfigurationChoice(r, shown.configuration);
         table_->item(r, StatusCol)->setToolTip(QString::fromStdString(rec.message));
         table_->item(r, StatusCol)->setForeground(status == tr("up to date") ? QColor(0x2e, 0x7d, 0x32)
                                                   : status == tr("not run")  ? palette().color(QPalette::Text)

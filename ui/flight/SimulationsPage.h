@@ -1,6 +1,8 @@
 #pragma once
 // The "Simulations" tab: the design's simulations list (Design::simulations, as OpenRocket's),
-// one row each with its motor, its status, Loft's last results and OpenRocket's stored ones
+// one row each with its motor, its motor configuration (a choice: "as built" or one of the
+// design's named configurations, model/MotorConfiguration.h; the Motor configurations button
+// opens their editor), its status, Loft's last results and OpenRocket's stored ones
 // beside them, and Run / Run all / New / Delete / Make active.
 //
 // The active simulation is the one the Launch conditions and Flight pages edit and fly; making
@@ -18,6 +20,7 @@
 #include <string>
 #include <vector>
 
+class QComboBox;
 class QLabel;
 class QPushButton;
 class QTableWidget;
@@ -31,7 +34,7 @@ public:
     ~SimulationsPage() override;
 
     // Columns of the table.
-    enum Column { NameCol = 0, MotorCol, StatusCol, ApogeeCol, MaxVelocityCol, TimeToApogeeCol,
+    enum Column { NameCol = 0, MotorCol, ConfigurationCol, StatusCol, ApogeeCol, MaxVelocityCol, TimeToApogeeCol,
                   OptimumDelayCol, GroundHitCol, ColumnCount };
     QTableWidget* table() const { return table_; }
 
@@ -49,6 +52,13 @@ public:
     // for an empty name or one another simulation has: `loft-cli simulate --sim NAME` and the
     // results here find a simulation by its name.
     bool renameRow(int row, const QString& name);
+    // Makes simulation `row` fly the named motor configuration (empty: the design as built) as
+    // one undo step; false for a name that is none of the design's. Making the row active
+    // later flies it (model/Simulations.cpp moves the configuration with the case).
+    bool setRowConfiguration(int row, const QString& configuration);
+    // The configuration choice of row `row` (item data: the name, empty for "as built").
+    QComboBox* configurationChoice(int row) const;
+    QPushButton* configurationsButton() const { return configurations_; }
 
     // What a row shows in its status column: "not run", "up to date", "outdated", "failed".
     QString statusText(int row) const;
@@ -68,6 +78,7 @@ private:
         Design design;
     };
     void refresh();
+    void refreshConfigurationChoice(int row, const std::string& flown);
     int selectedRow() const;
     void onFinished();
     void askRenameSelected();
@@ -80,6 +91,7 @@ private:
     QPushButton* remove_;
     QPushButton* rename_;
     QPushButton* activate_;
+    QPushButton* configurations_;
     QLabel* note_;
     QFutureWatcher<std::vector<std::pair<std::string, SavedFlightResults>>> watcher_;
 };

@@ -247,6 +247,12 @@ void MotorBrowser::showSelected()
     delay_->setEnabled(delay_->count() > 1);
 }
 
+void MotorBrowser::setChooseOnly()
+{
+    chooseOnly_ = true;
+    mount_->setEnabled(false);
+}
+
 void MotorBrowser::accept()
 {
     const Motor* m = selectedMotor();
@@ -264,8 +270,11 @@ void MotorBrowser::accept()
     // Of several curves of one designation, the reference names the chosen one's source; a
     // design resolves references against the bundled library (ResolveMotor.h).
     const std::string ref = library_ == &MotorLibrary::bundled() ? library_->referenceOf(*m) : m->id();
-    assignMotor(doc_, ref, selectedMount(mount_), QString::fromStdString(m->designation), nullptr, delay_s,
-                plugged);
+    if (chooseOnly_)
+        chosen_ = Choice{ref, delay_s, plugged};
+    else
+        assignMotor(doc_, ref, selectedMount(mount_), QString::fromStdString(m->designation), nullptr, delay_s,
+                    plugged);
     QDialog::accept();
 }
 

@@ -13,6 +13,9 @@
 
 #include <QDialog>
 
+#include <optional>
+#include <string>
+
 class QCheckBox;
 class QComboBox;
 class QLabel;
@@ -50,6 +53,16 @@ public:
     void selectRow(int proxyRow);
     const Motor* selectedMotor() const;
 
+    // Choosing only (the motor configurations editor, MotorConfigurationsDialog): "Use motor"
+    // closes the dialog with the choice in chosen() and assigns nothing; the mount is fixed.
+    struct Choice {
+        std::string motorRef;
+        std::optional<double> delay_s;  // unset: keep the delay
+        std::optional<bool> plugged;    // unset: keep it
+    };
+    void setChooseOnly();
+    const std::optional<Choice>& chosen() const { return chosen_; }
+
     void accept() override;
 
 private:
@@ -71,6 +84,8 @@ private:
     QComboBox* delay_;
     QLabel* fit_;
     QPushButton* use_;
+    bool chooseOnly_ = false;
+    std::optional<Choice> chosen_;
 };
 
 } // namespace loft::ui

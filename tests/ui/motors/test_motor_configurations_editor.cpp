@@ -1,0 +1,337 @@
+// The app's motor configurations editor (issue 11 section 1, named motor configurations), on the
+// bundled two-stage example (booster: the simulation's K550W; sustainer: its own J350W):
+//  - the list: add, rename, duplicate, remove, each one undo step; empty and taken names refused;
+//    rename and remove reach the mounts' entries and the simulations that fly the configuration;
+//  - the table: one row per stage; the aft-most stage that flies says it burns the simulation's
+//    motor; switching the booster off makes the sustainer that stage; not every stage can go;
+//    a mount's motor, delay, plugging and ignition in a configuration, each one undo step;
+//  - the Simulations tab's choice of the configuration a simulation flies (and that activating a
+//    simulation flies its configuration);
+//  - the stability panel's configuration choice. References: "Sustainer only" against core's
+//    computeStability of the sustainer alone (the booster stage taken out of a copy of the
+//    rocket by hand) with the simulation's motor's launch mass at the sustainer's mount (placed
+//    as test_live_stability places it); a sustainer motor swapped in a configuration against the
+//    hand sum: the as-built mass - J350W's launch mass + I600R's.
+#include "DesignDocument.h"
+#include "MainWindow.h"
+#include "UiTestSupport.h"
+#include "aero/Stability.h"
+#include "commands/SetSimulationsCommand.h"
+#include "editor/LiveAnalysis.h"
+#include "editor/StabilityPanel.h"
+#include "flight/SimulationsPage.h"
+#include "model/Assembly.h"
+#include "model/MotorConfigurations.h"
+#include "model/Simulations.h"
+#include "motor/ResolveMotor.h"
+#include "motors/MotorBrowser.h"
+#include "motors/MotorConfigurationsDialog.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace loft;
+using namespace loft::ui;
+
+namespace {
+
+void openTwoStage(DesignDocument& doc)
+{
+    const QString path = uitest::examplePath("two-stage-hpr.loft");
+    doc.open(path);
+}
+
+const std::map<std::string, loft::MountMotor>& entriesOf(const DesignDocument& doc, size_t stage)
+{
+    return static_cast<const Stage&>(*doc.rocket().child(stage)).configurationMotors;
+}
+
+StabilityReport withMotor(const Rocket& rocket, const Motor& m)
+{
+    const MotorMountInfo mount = findMotorMount(rocket);
+    const MotorMassState s = m.massState(0);
+    const MassProperties motor{s.mass_kg, mount.aftX_m - m.length_m + s.cg_m, s.ixx_kgm2, s.iyy_kgm2};
+    return computeStability(rocket, &motor, 0.3, 0.0);
+}
+
+QString cellText(const QTableWidget* t, int row, int col)
+{
+    if (const auto* b = qobject_cast<const QPushButton*>(t->cellWidget(row, col)))
+        return b->text();
+    const QTableWidgetItem* i = t->item(row, col);
+    return i ? i->text() : QString();
+}
+
+void choose(QComboBox* box, int item)
+{
+    box->setCurrentIndex(item);
+    emit box->activated(item);
+}
+
+} // namespace
+
+class TestMotorConfigurationsEditor : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { uitest::isolateSettings(); }
+
+    void listEditsAreUndoSteps()
+    {
+        DesignDocument doc;
+        openTwoStage(doc);
+        MotorConfigurationsDialog dialog(&doc);
+        QCOMPARE(dialog.list()->count(), 0);
+        QCOMPARE(dialog.mountTable()->rowCount(), 0);
+        const int start = doc.undoStack()->count();
+
+        QVERIFY(dialog.addConfiguration("Sustainer only"));
+        QCOMPARE(doc.undoStack()->count(), start + 1);
+        QCOMPARE(doc.design().configurations.size(), size_t(1));
+        QCOMPARE(dialog.selectedConfiguration(), QString("Sustainer only"));
+        // Names are unique and not empty: refused with a message, no step.
+        QVERIFY(!dialog.addConfiguration("Sustainer only"));
+        QVERIFY(dialog.message().contains("already"));
+        QVERIFY(!dialog.addConfiguration("   "));
+        QVERIFY(!dialog.renameSelected(""));
+        QCOMPARE(doc.undoStack()->count(), start + 1);
+
+        // A mount entry and a simulation flying it, so that rename and remove have things to reach.
+        const int sustainer = dialog.rowOf({0});
+        QVERIFY(dialog.setMotor(sustainer, "AeroTech:I600R"));
+        SimulationsPage page(&doc);
+        QVERIFY(page.setRowConfiguration(doc.design().activeSimulation, "Sustainer only"));
+        QCOMPARE(doc.design().configuration, std::string("Sustainer only"));
+
+        QVERIFY(dialog.renameSelected("Upper only"));
+        QCOMPARE(doc.design().configurations.front().name, std::string("Upper only"));
+        QCOMPARE(doc.design().configuration, std::string("Upper only"));
+        QVERIFY(entriesOf(doc, 0).count("Upper only") == 1 && entriesOf(doc, 0).count("Sustainer only") == 0);
+        QCOMPARE(dialog.selectedConfiguration(), QString("Upper only"));
+
+        QVERIFY(dialog.duplicateSelected("Upper copy"));
+        QCOMPARE(doc.design().configurations.size(), size_t(2));
+        QCOMPARE(entriesOf(doc, 0).at("Upper copy").motorRef, std::string("AeroTech:I600R"));
+        QVERIFY(!dialog.duplicateSelected("Upper only"));  // taken
+
+        QVERIFY(dialog.selectConfiguration("Upper only"));
+        const int beforeRemove = doc.undoStack()->count();
+        QVERIFY(dialog.removeSelected());
+        QCOMPARE(doc.undoStack()->count(), beforeRemove + 1);
+        QCOMPARE(doc.design().configurations.size(), size_t(1));
+        QVERIFY(doc.design().configuration.empty());  // the simulation flies as built
+        QCOMPARE(entriesOf(doc, 0).count("Upper only"), size_t(0));
+        QCOMPARE(dialog.list()->count(), 1);
+
+        // Undo brings back the removed configuration with its entry and its simulation.
+        doc.undoStack()->undo();
+        QCOMPARE(doc.design().configurations.size(), size_t(2));
+        QCOMPARE(doc.design().configuration, std::string("Upper only"));
+        QCOMPARE(entriesOf(doc, 0).at("Upper only").motorRef, std::string("AeroTech:I600R"));
+        // ... and back to the start, one step at a time.
+        while (doc.undoStack()->index() > start)
+            doc.undoStack()->undo();
+        QVERIFY(doc.design().configurations.empty());
+        QVERIFY(entriesOf(doc, 0).empty());
+        QVERIFY(doc.design().configuration.empty());
+        QCOMPARE(dialog.list()->count(), 0);
+    }
+
+    void tableRowsAndStagesThatFly()
+    {
+        DesignDocument doc;
+        openTwoStage(doc);
+        MotorConfigurationsDialog dialog(&doc);
+        QVERIFY(dialog.addConfiguration("Sustainer only"));
+        QCOMPARE(dialog.rowCount(), 2);  // the two stages; the example has no pod or booster set
+        const int sustainer = dialog.rowOf({0}), booster = dialog.rowOf({1});
+        QVERIFY(sustainer >= 0 && booster >= 0);
+        const QTableWidget* t = dialog.mountTable();
+        QVERIFY(cellText(t, booster, MotorConfigurationsDialog::MotorCol).contains("simulation's motor"));
+        QVERIFY(cellText(t, booster, MotorConfigurationsDialog::MotorCol).contains("K550W"));
+        QVERIFY2(cellText(t, sustainer, MotorConfigurationsDialog::MotorCol).contains("as built: AeroTech:J350W"),
+                 qPrintable(cellText(t, sustainer, MotorConfigurationsDialog::MotorCol)));
+
+        const int steps = doc.undoStack()->count();
+        QVERIFY(dialog.setFlies(booster, false));
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        QCOMPARE(doc.design().configurations.front().inactiveStages, std::vector<std::string>{"Booster"});
+        // The sustainer is now the aft-most stage that flies: it burns the simulation's motor.
+        QVERIFY(cellText(t, sustainer, MotorConfigurationsDialog::MotorCol).contains("simulation's motor"));
+        QVERIFY(!dialog.setMotor(sustainer, "AeroTech:I600R"));
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        // Not every stage can be switched off.
+        QVERIFY(!dialog.setFlies(sustainer, false));
+        QVERIFY(dialog.message().contains("At least one stage"));
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        // The design flies it: configuredDesign has the sustainer only.
+        Design flown = doc.design();
+        flown.configuration = "Sustainer only";
+        QCOMPARE(configuredDesign(flown).rocket->childCount(), size_t(1));
+
+        doc.undoStack()->undo();
+        QVERIFY(doc.design().configurations.front().inactiveStages.empty());
+        QVERIFY(cellText(t, booster, MotorConfigurationsDialog::MotorCol).contains("simulation's motor"));
+
+        // A mount's entry: motor, then delay, plugging, ignition, each one step; empty allowed;
+        // "as built" removes the entry.
+        const int base = doc.undoStack()->index();  // the undone step above is dropped by the next push
+        QVERIFY(dialog.setMotor(sustainer, "AeroTech:I600R"));
+        QVERIFY(dialog.setDelay(sustainer, 6));
+        QVERIFY(dialog.setPlugged(sustainer, false));
+        QVERIFY(dialog.setIgnition(sustainer, static_cast<int>(IgnitionEvent::LowerEjection), 0.5));
+        QCOMPARE(doc.undoStack()->index(), base + 4);
+        const loft::MountMotor m = entriesOf(doc, 0).at("Sustainer only");
+        QCOMPARE(m.motorRef, std::string("AeroTech:I600R"));
+        QCOMPARE(m.ejectionDelay_s, 6.0);
+        QVERIFY(!m.plugged);
+        QVERIFY(m.ignitionEvent == IgnitionEvent::LowerEjection);
+        QCOMPARE(m.ignitionDelay_s, 0.5);
+        QCOMPARE(cellText(t, sustainer, MotorConfigurationsDialog::MotorCol), QString("AeroTech:I600R"));
+        // The stage's own motor (as built) is untouched.
+        QCOMPARE(static_cast<const Stage&>(*doc.rocket().child(0)).motorRef, std::string("AeroTech:J350W"));
+        QVERIFY(dialog.setMotor(sustainer, std::string()));
+        QVERIFY(entriesOf(doc, 0).at("Sustainer only").empty());
+        QCOMPARE(cellText(t, sustainer, MotorConfigurationsDialog::MotorCol), QString("empty"));
+        QVERIFY(dialog.setAsBuilt(sustainer));
+        QVERIFY(entriesOf(doc, 0).empty());
+        doc.undoStack()->undo();
+        QVERIFY(entriesOf(doc, 0).at("Sustainer only").empty());
+    }
+
+    void simulationsFlyTheirConfiguration()
+    {
+        DesignDocument doc;
+        openTwoStage(doc);
+        MotorConfigurationsDialog dialog(&doc);
+        QVERIFY(dialog.addConfiguration("Sustainer only"));
+        QVERIFY(dialog.setFlies(dialog.rowOf({1}), false));
+        SimulationsPage page(&doc);
+        // A second simulation (a copy of the active one), flying the configuration.
+        std::vector<SimulationCase> list = SetSimulationsCommand::currentList(&doc);
+        list.push_back(captureSimulation(doc.design(), "Upper alone"));
+        doc.undoStack()->push(new SetSimulationsCommand(&doc, list, doc.design().activeSimulation, "add"));
+        const int other = static_cast<int>(doc.design().simulations.size()) - 1;
+        QComboBox* box = page.configurationChoice(other);
+        QVERIFY(box);
+        QCOMPARE(box->count(), 2);
+        QCOMPARE(box->itemText(0), QString("as built"));
+        const int steps = doc.undoStack()->count();
+        choose(box, 1);
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        QCOMPARE(doc.design().simulations[static_cast<size_t>(other)].configuration, std::string("Sustainer only"));
+        QVERIFY(doc.design().configuration.empty());  // the active one still flies as built
+        QCOMPARE(page.configurationChoice(other)->currentIndex(), 1);
+        QVERIFY(!page.setRowConfiguration(other, "No such configuration"));
+        // Activating it flies its configuration.
+        page.activateRow(other);
+        QCOMPARE(doc.design().activeSimulation, other);
+        QCOMPARE(doc.design().configuration, std::string("Sustainer only"));
+        QCOMPARE(page.configurationChoice(other)->currentIndex(), 1);
+    }
+
+    void stabilityOfAConfiguration()
+    {
+        DesignDocument doc;
+        openTwoStage(doc);
+        LiveAnalysis live(&doc);
+        StabilityPanel panel(&live);
+        QVERIFY(panel.namedConfigurationBox()->isHidden());
+        QVERIFY(live.current().valid);
+        const StabilityReport asBuilt = live.current().stability;
+
+        MotorConfigurationsDialog dialog(&doc);
+        QVERIFY(dialog.addConfiguration("Sustainer only"));
+        QVERIFY(dialog.setFlies(dialog.rowOf({1}), false));
+        QVERIFY(dialog.addConfiguration("Sustainer I600R"));
+        QVERIFY(dialog.setMotor(dialog.rowOf({0}), "AeroTech:I600R"));
+
+        QComboBox* box = panel.namedConfigurationBox();
+        QVERIFY(!box->isHidden());
+        QCOMPARE(box->count(), 3);
+        QVERIFY(box->itemText(0).startsWith("as built"));
+        QVERIFY(box->itemText(0).contains("(simulation's)"));
+        QCOMPARE(box->itemText(1), QString("Sustainer only"));
+
+        // The reference: the sustainer alone, by hand, with the simulation's motor in its mount.
+        std::unique_ptr<Rocket> sustainer = doc.rocket().cloneRocket();
+        sustainer->takeChild(1);
+        const StabilityReport alone = withMotor(*sustainer, *doc.motor());
+        choose(box, 1);
+        QCOMPARE(live.shownConfiguration(), std::string("Sustainer only"));
+        QVERIFY2(live.current().valid, qPrintable(live.current().error));
+        QCOMPARE(live.current().stacks.size(), size_t(1));
+        QVERIFY(std::abs(live.current().stability.mass_kg - alone.mass_kg) < 1e-12);
+        QVERIFY(std::abs(live.current().stability.cg_m - alone.cg_m) < 1e-12);
+        QVERIFY(std::abs(live.current().stability.cp_m - alone.cp_m) < 1e-12);
+        QVERIFY(std::abs(live.current().stability.margin_cal - alone.margin_cal) < 1e-9);
+        QVERIFY(std::abs(alone.margin_cal - asBuilt.margin_cal) > 0.1);  // the stability changes
+        QVERIFY(doc.design().configuration.empty());  // the design is not changed
+
+        // The sustainer's motor swapped in a configuration: the full stack's mass by hand.
+        const double j350 = doc.stageMotor(0)->massState(0).mass_kg;
+        const double i600 = resolveMotor("AeroTech:I600R").massState(0).mass_kg;
+        QVERIFY(std::abs(j350 - i600) > 0.01);
+        choose(box, 2);
+        QVERIFY2(live.current().valid, qPrintable(live.current().error));
+        QCOMPARE(live.current().stacks.size(), size_t(2));
+        QVERIFY(std::abs(live.current().stability.mass_kg - (asBuilt.mass_kg - j350 + i600)) < 1e-9);
+
+        choose(box, 0);
+        QVERIFY(std::abs(live.current().stability.margin_cal - asBuilt.margin_cal) < 1e-12);
+
+        // Removing the shown configuration falls back to the simulation's (as built).
+        choose(box, 1);
+        QVERIFY(dialog.selectConfiguration("Sustainer only"));
+        QVERIFY(dialog.removeSelected());
+        QVERIFY(live.shownConfiguration().empty());
+        QVERIFY(std::abs(live.current().stability.margin_cal - asBuilt.margin_cal) < 1e-12);
+        QCOMPARE(box->count(), 2);
+    }
+
+    // The library chooser of a mount's entry picks without assigning.
+    void theBrowserChoosesOnly()
+    {
+        DesignDocument doc;
+        openTwoStage(doc);
+        const MotorMountInfo mount = findMotorMount(*doc.rocket().child(0));
+        QVERIFY(mount.found && mount.tube);
+        MotorBrowser b(&doc, nullptr, nullptr, pathOf(*mount.tube));
+        b.setChooseOnly();
+        QVERIFY(!b.mountChoice()->isEnabled());
+        QVERIFY(b.visibleCount() > 0);
+        b.selectRow(0);
+        const QByteArray before = uitest::designText(doc.design());
+        b.accept();
+        QVERIFY(b.chosen().has_value());
+        QVERIFY(!b.chosen()->motorRef.empty());
+        QCOMPARE(uitest::designText(doc.design()), before);
+        QCOMPARE(doc.undoStack()->count(), 0);
+    }
+
+    void reachedFromTheMotorMenu()
+    {
+        MainWindow w;
+        QAction* found = nullptr;
+        for (QAction* menu : w.menuBar()->actions())
+            if (menu->menu())
+                for (QAction* a : menu->menu()->actions())
+                    if (a->text().contains("configurations"))
+                        found = a;
+        QVERIFY(found);
+        found->trigger();
+        auto* dialog = w.findChild<MotorConfigurationsDialog*>();
+        QVERIFY(dialog && dialog->isVisible());
+        found->trigger();  // the same one again
+        QCOMPARE(w.findChildren<MotorConfigurationsDialog*>().size(), 1);
+    }
+};
+
+QTEST_MAIN(TestMotorConfigurationsEditor)
+#include "test_motor_configurations_editor.moc"

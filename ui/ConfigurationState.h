@@ -1,0 +1,37 @@
+#pragma once
+// Every fact about a design's named motor configurations (model/MotorConfiguration.h) in one
+// value, so that one undo command (commands/SetConfigurationsCommand.h) can take any edit of them
+// back: the list (names and the stages each switches off), every mount's per-configuration
+// motors (stages and pod / booster sets, by path), and the configuration each simulation flies.
+// An edit is made on a copy of the design with core's functions (renameConfiguration,
+// removeConfiguration, ...) and its state captured from that copy: core stays the one home of
+// what a rename or a removal reaches.
+#include "ComponentPath.h"
+#include "model/Design.h"
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace loft::ui {
+
+struct ConfigurationState {
+    std::vector<MotorConfiguration> configurations;
+    // Each stage's and pod/booster set's Stage/PodSet::configurationMotors, by path.
+    std::vector<std::pair<ComponentPath, std::map<std::string, loft::MountMotor>>> mounts;
+    // The configuration each simulation flies, by list index (the active one's is
+    // Design::configuration, its list entry's copy is not read: Design.h).
+    std::vector<std::string> simulations;
+
+    static ConfigurationState of(const Design& d);
+    // Writes it into `d`, whose tree and simulations list are the ones it was captured from
+    // (the undo stack's order guarantees it); paths that no longer name a mount are skipped.
+    void applyTo(Design& d) const;
+};
+
+// The per-configuration motors of a mount (a Stage or a pod/booster set); null for any other part.
+std::map<std::string, loft::MountMotor>* configurationMotorsOf(Component* c);
+const std::map<std::string, loft::MountMotor>* configurationMotorsOf(const Component* c);
+
+} // namespace loft::ui

@@ -1,0 +1,104 @@
+#pragma once
+// Motor -> Motor configurations (also from the Simulations tab): the design's named motor
+// configurations (model/MotorConfiguration.h, OpenRocket's flight configurations). On the left
+// the list (add, rename, duplicate, remove; names unique and not empty); on the right, for the
+// selected configuration, one row per mount: every stage (with "Flies": whether the stage flies
+// in it) and every pod and booster set that holds a motor mount. A mount's motor in the
+// configuration is chosen from the motor library filtered to its bore (MotorBrowser), made
+// empty, or left "as built" (no entry: the mount's own motor); its ejection delay, plugging and,
+// for a stage, ignition event and delay follow. The aft-most stage that flies burns the
+// simulation's motor (Motor menu / Simulations tab), so its row says so and holds no entry.
+// Every edit is one undo step (SetConfigurationsCommand); rename and remove go through core's
+// renameConfiguration / removeConfiguration, which reach every mount and simulation.
+#include "DesignDocument.h"
+
+#include <QDialog>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QTableWidget;
+
+namespace loft::ui {
+
+class MotorConfigurationsDialog : public QDialog {
+    Q_OBJECT
+public:
+    explicit MotorConfigurationsDialog(DesignDocument* doc, QWidget* parent = nullptr);
+
+    // Shows the one editor of `parent`'s window (made on first use, kept while the window is).
+    static MotorConfigurationsDialog* showFor(DesignDocument* doc, QWidget* parent);
+
+    enum Column { MountCol = 0, FliesCol, MotorCol, DelayCol, PluggedCol, IgnitionCol, IgnitionDelayCol,
+                  ColumnCount };
+    QListWidget* list() const { return list_; }
+    QTableWidget* mountTable() const { return table_; }
+    // Why the last edit was refused (a name taken or empty, every stage switched off); empty if
+    // it was not.
+    QString message() const;
+
+    // The list's edits, each one undo step; false (and nothing changes) for a name that is empty
+    // or taken, or without a selection.
+    bool addConfiguration(const QString& name);
+    bool renameSelected(const QString& name);
+    bool duplicateSelected(const QString& name);
+    bool removeSelected();
+    bool selectConfiguration(const QString& name);
+    QString selectedConfiguration() const;
+
+    // The rows of the table (in tree order: each stage, then the sets inside it), and the part
+    // each row is for.
+    int rowCount() const { return static_cast<int>(rows_.size()); }
+    ComponentPath rowPath(int row) const;
+    int rowOf(const ComponentPath& part) const;
+    // The row edits of the selected configuration, each one undo step (false when the row cannot
+    // take it: the simulation's motor's row, a stage that does not fly, no mount, ...).
+    bool setFlies(int row, bool flies);
+    bool setMotor(int row, const std::string& motorRef);  // empty reference: the mount is empty
+    bool setAsBuilt(int row);                             // no entry: the mount's own motor
+    bool setDelay(int row, double delay_s);
+    bool setPlugged(int row, bool plugged);
+    bool setIgnition(int row, int ignitionEvent, double delay_s);  // IgnitionEvent as int
+
+private:
+    struct Row {
+        ComponentPath path;
+        bool stage = false;
+        bool booster = false;
+        bool hasMount = false;
+        ComponentPath mount;  // the tube the motor goes in
+    };
+    void refresh();
+    void refreshTable();
+    void fillRow(int r);
+    void chooseMotor(int row);
+    void askName(const QString& title, bool duplicate);
+    // The state a row's edit starts from: the mount's entry, or its own motor as built.
+    std::optional<loft::MountMotor> entry(int row) const;
+    bool setEntry(int row, const std::optional<loft::MountMotor>& m, const QString& text);
+    // setEntry of the row's entry (or its own motor) changed by `change`; `text` takes the
+    // part's and the configuration's names as its last two placeholders.
+    bool changeEntry(int row, const QString& text, const std::function<void(loft::MountMotor&)>& change);
+    bool refuse(const QString& why);
+    // The index of the aft-most stage that flies in the selected configuration (-1: none).
+    int aftFlyingStage() const;
+    bool rowEditable(int row) const;
+
+    DesignDocument* doc_;
+    QListWidget* list_;
+    QPushButton* add_;
+    QPushButton* rename_;
+    QPushButton* duplicate_;
+    QPushButton* remove_;
+    QLabel* heading_;
+    QLabel* message_;
+    QTableWidget* table_;
+    std::vector<Row> rows_;
+};
+
+} // namespace loft::ui
