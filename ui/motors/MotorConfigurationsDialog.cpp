@@ -9,6 +9,7 @@
 #include "motors/MotorBrowser.h"
 
 #include <QCheckBox>
+#include <QColor>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -114,6 +115,7 @@ MotorConfigurationsDialog::MotorConfigurationsDialog(DesignDocument* doc, QWidge
     list_ = new QListWidget(this);
     list_->setObjectName(QStringLiteral("configurations"));
     list_->setMinimumWidth(160);
+    list_->setMaximumWidth(260);
     add_ = new QPushButton(tr("Add\u2026"), this);
     rename_ = new QPushButton(tr("Rename\u2026"), this);
     duplicate_ = new QPushButton(tr("Duplicate\u2026"), this);
@@ -139,20 +141,19 @@ MotorConfigurationsDialog::MotorConfigurationsDialog(DesignDocument* doc, QWidge
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setSectionResizeMode(MountCol, QHeaderView::Stretch);
     auto* right = new QVBoxLayout;
     right->addWidget(heading_);
     right->addWidget(table_, 1);
     right->addWidget(message_);
 
     auto* body = new QHBoxLayout;
-    body->addLayout(left, 1);
-    body->addLayout(right, 4);
+    body->addLayout(left, 0);
+    body->addLayout(right, 1);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     auto* l = new QVBoxLayout(this);
     l->addLayout(body, 1);
     l->addWidget(buttons);
-    resize(980, 420);
+    resize(1180, 420);
 
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(add_, &QPushButton::clicked, this, [this] { askName(tr("Add motor configuration"), false); });
@@ -443,14 +444,27 @@ void MotorConfigurationsDialog::fillRow(int r)
                                   : tr("none");
         setText(MotorCol, tr("the simulation's motor (%1)").arg(motor),
                 tr("The aft-most stage that flies burns the simulation's motor (Motor menu, Simulations tab)"));
+        // A configuration that switches the lower stages off puts that motor in this stage's mount.
+        QStringList why;
+        if (const Motor* m = doc_->motor(); m && mount)
+            for (const std::string& p : motorFitProblems(mountInfo(*mount), m->diameter_m, m->length_m))
+                why << QString::fromStdString(p);
+        if (!why.isEmpty()) {
+            QTableWidgetItem* item = table_->item(r, MotorCol);
+            item->setText(item->text() + tr(" \u2014 does not fit this mount"));
+            item->setToolTip(why.join('\n'));
+            item->setForeground(QColor(0xe6, 0x51, 0x00));
+        }
         for (int col : {DelayCol, PluggedCol, IgnitionCol, IgnitionDelayCol})
             setText(col, col == IgnitionCol ? tr("launch") : tr("simulation's"));
         return;
     }
     if (!editable) {
-        const QString why = !row.hasMount ? tr("No tube in this stage holds a motor")
-                                          : tr("Does not fly in this configuration");
-        setText(MotorCol, !row.hasMount ? QStringLiteral("\u2014") : motorText(shown), why);
+        const QString why = !stageFlies   ? tr("Does not fly in this configuration")
+                            : !row.hasMount ? tr("No tube in this stage holds a motor")
+                                            : QString();
+        setText(MotorCol, !stageFlies ? tr("does not fly") : !row.hasMount ? QStringLiteral("\u2014") : motorText(shown),
+                why);
         for (int col : {DelayCol, PluggedCol, IgnitionCol, IgnitionDelayCol})
             setText(col, QStringLiteral("\u2014"), why);
         return;

@@ -164,6 +164,9 @@ private slots:
         QCOMPARE(doc.design().configurations.front().inactiveStages, std::vector<std::string>{"Booster"});
         // The sustainer is now the aft-most stage that flies: it burns the simulation's motor.
         QVERIFY(cellText(t, sustainer, MotorConfigurationsDialog::MotorCol).contains("simulation's motor"));
+        // ... the 54 mm K550W, which the sustainer's 38 mm mount cannot take: said in its row.
+        QVERIFY(cellText(t, sustainer, MotorConfigurationsDialog::MotorCol).contains("does not fit"));
+        QCOMPARE(cellText(t, booster, MotorConfigurationsDialog::MotorCol), QString("does not fly"));
         QVERIFY(!dialog.setMotor(sustainer, "AeroTech:I600R"));
         QCOMPARE(doc.undoStack()->count(), steps + 1);
         // Not every stage can be switched off.
