@@ -153,7 +153,7 @@ MotorConfigurationsDialog::MotorConfigurationsDialog(DesignDocument* doc, QWidge
     auto* l = new QVBoxLayout(this);
     l->addLayout(body, 1);
     l->addWidget(buttons);
-    resize(1180, 420);
+    resize(1280, 420);
 
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(add_, &QPushButton::clicked, this, [this] { askName(tr("Add motor configuration"), false); });
@@ -439,10 +439,10 @@ void MotorConfigurationsDialog::fillRow(int r)
     const loft::MountMotor shown = own ? *own : ownMotor(*part);
     const bool editable = rowEditable(r);
     if (row.stage && row.path.front() == aftFlyingStage()) {
-        const QString motor = d.motor || !d.motorRef.empty()
-                                  ? motorText({d.motorRef, {}, d.motor})
-                                  : tr("none");
-        setText(MotorCol, tr("the simulation's motor (%1)").arg(motor),
+        const QString motor = doc_->motor()                     ? QString::fromStdString(doc_->motor()->designation)
+                              : d.motor || !d.motorRef.empty() ? motorText({d.motorRef, {}, d.motor})
+                                                               : tr("none");
+        setText(MotorCol, tr("the simulation's motor: %1").arg(motor),
                 tr("The aft-most stage that flies burns the simulation's motor (Motor menu, Simulations tab)"));
         // A configuration that switches the lower stages off puts that motor in this stage's mount.
         QStringList why;
@@ -451,7 +451,7 @@ void MotorConfigurationsDialog::fillRow(int r)
                 why << QString::fromStdString(p);
         if (!why.isEmpty()) {
             QTableWidgetItem* item = table_->item(r, MotorCol);
-            item->setText(item->text() + tr(" \u2014 does not fit this mount"));
+            item->setText(item->text() + tr(" \u2014 does not fit"));
             item->setToolTip(why.join('\n'));
             item->setForeground(QColor(0xe6, 0x51, 0x00));
         }
