@@ -109,6 +109,13 @@ StabilityPanel::StabilityPanel(LiveAnalysis* analysis, QWidget* parent)
         form->addRow(label, v);
         flight_.append({QString::fromLatin1(key), v});
     }
+    // The live flight flies the active simulation: said when the numbers above are for another.
+    flightNote_ = new QLabel(tr("Apogee and speeds: the active simulation's flight (Simulations tab)"), this);
+    flightNote_->setObjectName(QStringLiteral("flightNote"));
+    flightNote_->setWordWrap(true);
+    flightNote_->setStyleSheet(QStringLiteral("color: gray"));
+    flightNote_->hide();
+    form->addRow(flightNote_);
 
     // A staged rocket: the full stack and each stack above a separation.
     stacks_ = new QTableWidget(0, 5, this);
@@ -248,6 +255,7 @@ void StabilityPanel::refreshConfigurations()
     const bool named = !d.configurations.empty();
     named_->setVisible(named);
     namedLabel_->setVisible(named);
+    flightNote_->setVisible((shown >= 0 && shown != d.activeSimulation) || now != d.configuration);
 }
 
 QString StabilityPanel::stackText(int row, int column) const

@@ -51,6 +51,9 @@ public:
     // The named motor configuration choice: "as built" (item data "") and each of the design's
     // configurations (item data: its name); hidden for a design without any.
     QComboBox* namedConfigurationBox() const { return named_; }
+    // "Apogee and speeds: the active simulation's flight", shown while the numbers above are for
+    // another simulation or configuration than the one the live flight flies.
+    QLabel* flightNote() const { return flightNote_; }
     QString stackText(int row, int column) const;
     void setLiveFlight(LiveFlight* live);
     // The live prediction's shown text: "apogee", "max_velocity", "rail_exit_velocity",
@@ -75,6 +78,7 @@ private:
     QLabel* configurationLabel_;
     QComboBox* named_;
     QLabel* namedLabel_;
+    QLabel* flightNote_;
     QLabel* machLabel_;
     QSlider* machSlider_;
     QDoubleSpinBox* upper_;

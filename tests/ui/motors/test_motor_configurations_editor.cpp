@@ -29,6 +29,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QPushButton>
@@ -246,6 +247,7 @@ private slots:
         LiveAnalysis live(&doc);
         StabilityPanel panel(&live);
         QVERIFY(panel.namedConfigurationBox()->isHidden());
+        QVERIFY(panel.flightNote()->isHidden());
         QVERIFY(live.current().valid);
         const StabilityReport asBuilt = live.current().stability;
 
@@ -276,6 +278,8 @@ private slots:
         QVERIFY(std::abs(live.current().stability.margin_cal - alone.margin_cal) < 1e-9);
         QVERIFY(std::abs(alone.margin_cal - asBuilt.margin_cal) > 0.1);  // the stability changes
         QVERIFY(doc.design().configuration.empty());  // the design is not changed
+        // The live flight is the active simulation's (as built): said beside its numbers.
+        QVERIFY(!panel.flightNote()->isHidden());
 
         // The sustainer's motor swapped in a configuration: the full stack's mass by hand.
         const double j350 = doc.stageMotor(0)->massState(0).mass_kg;
@@ -288,6 +292,7 @@ private slots:
 
         choose(box, 0);
         QVERIFY(std::abs(live.current().stability.margin_cal - asBuilt.margin_cal) < 1e-12);
+        QVERIFY(panel.flightNote()->isHidden());
 
         // Removing the shown configuration falls back to the simulation's (as built).
         choose(box, 1);
