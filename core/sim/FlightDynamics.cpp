@@ -33,9 +33,9 @@ FlightDynamics::FlightDynamics(const FlightSetup& setup)
     thrustEnd_ = spentTime_ + 1e-9 * std::max(1.0, std::abs(spentTime_));
 }
 
-double FlightDynamics::thrustAt(double t) const
+FlightSetup::Thrust FlightDynamics::thrustAt(double t) const
 {
-    return t > thrustEnd_ ? 0.0 : s_.thrust(t);
+    return t > thrustEnd_ ? FlightSetup::Thrust{} : s_.thrustAndMoment(t);
 }
 
 MassProperties FlightDynamics::massAt(double t) const
@@ -52,13 +52,23 @@ double FlightDynamics::gravityAt(double altitudeMsl_m) const
     return s_.uniformGravity_mps2 > 0 ? s_.uniformGravity_mps2 : gravityAtAltitude(normalGravity_, altitudeMsl_m);
 }
 
-void FlightDynamics::airAndWind(double z, double t, AirState& air, Vec3& wind) const
+const FlightDynamics::TimeTerms& FlightDynamics::timeTerms(double t) const
+{
+    if (t != timeTerms_.t) {
+        timeTerms_.t = t;
+        timeTerms_.mass = massAt(t);
+        timeTerms_.thrust = thrustAt(t);
+        timeTerms_.gustFactor = s_.wind.gustFactorAt(t);
+    }
+    return timeTerms_;
+}
+
+void FlightDynamics::airAndWind(double z, double gust, AirState& air, Vec3& wind) const
 {
     WindSample mean;
     altitudeTable_.at(z, air, mean);
     // WindModel::velocityAt's gust factor on the tabulated mean (1 exactly in a steady wind).
-    const double factor = s_.wind.gustFactorAt(t);
-    wind = Vec3(mean.east_mps * factor, mean.north_mps * factor, 0.0);
+    wind = Vec3(mean.east_mps * gust, mean.north_mps * gust, 0.0);
 }
 
 FlightState FlightDynamics::initialState() const
@@ -109,12 +119,13 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
 {
     FlightState dy = FlightState::Zero();
     const Vec3 p = y.segment<3>(state::Position), v = y.segment<3>(state::Velocity);
-    const MassProperties m = massAt(t);
+    const TimeTerms& tt = timeTerms(t);
+    const MassProperties& m = tt.mass;
     AirState air;
     Vec3 w;
-    airAndWind(p.z(), t, air, w);
+    airAndWind(p.z(), tt.gustFactor, air, w);
     const double g = gravityAt(s_.siteElevation_m + p.z());
-    const double thrust = thrustAt(t);
+    const double thrust = tt.thrust.force_n;
     const Vec3 vRel = v - w;
     const double V = vRel.norm();
     const double vAlong = vRel.dot(rail_);
@@ -154,11 +165,8 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
     return dy;
 }
 
-Eigen::Vector3d FlightDynamics::thrustTorque(double t, const Eigen::Matrix3d& R) const
+Eigen::Vector3d FlightDynamics::thrustTorque(const LateralOffset& m, const Eigen::Matrix3d& R)
 {
-    if (t > thrustEnd_)  // no motor pushes (see thrustAt)
-        return Vec3::Zero();
-    const LateralOffset m = s_.thrustMoment(t);
     if (m.y_m == 0 && m.z_m == 0)
         return Vec3::Zero();
     return R.col(1) * m.y_m + R.col(2) * m.z_m;
@@ -170,13 +178,15 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
     const Vec3 p = y.segment<3>(state::Position), v = y.segment<3>(state::Velocity), L = y.segment<3>(state::AngularMomentum);
     const Eigen::Quaterniond q = orientation(y);
     const Eigen::Matrix3d R = q.toRotationMatrix();  // Eigen's is the correct 1 - 2(y^2 + z^2) form (errata 1)
-    const MassProperties m = massAt(t);
+    const TimeTerms& tt = timeTerms(t);
+    const MassProperties& m = tt.mass;
     const double altMsl = s_.siteElevation_m + p.z();
     AirState air;
     Vec3 w;
-    airAndWind(p.z(), t, air, w);
+    airAndWind(p.z(), tt.gustFactor, air, w);
     const double g = gravityAt(altMsl);
-    const double thrust = thrustAt(t);
+    const FlightSetup::Thrust& th = tt.thrust;
+    const double thrust = th.force_n;
     const Vec3 vRel = v - w;
     const double V = vRel.norm();
     const Vec3 axis = R.col(0);  // body x in world
@@ -192,7 +202,7 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
     const Vec3 omegaPerp = omega - rollRate * axis;
 
     Vec3 force = thrust * axis - m.mass_kg * g * Vec3::UnitZ();  // thrust along +x (errata: eq. 41)
-    Vec3 torque = thrustTorque(t, R);
+    Vec3 torque = thrustTorque(th.moment, R);
     FlightDiagnostics local;
     FlightDiagnostics& dg = d ? *d : local;
     dg.cp_m = m.cg_m;
@@ -278,11 +288,12 @@ FlightState FlightDynamics::descentDerivative(double t, const FlightState& y, Fl
 {
     FlightState dy = FlightState::Zero();
     const Vec3 p = y.segment<3>(state::Position), v = y.segment<3>(state::Velocity);
-    const MassProperties m = massAt(t);
+    const TimeTerms& tt = timeTerms(t);
+    const MassProperties& m = tt.mass;
     const double altMsl = s_.siteElevation_m + p.z();
     AirState air;
     Vec3 w;
-    airAndWind(p.z(), t, air, w);
+    airAndWind(p.z(), tt.gustFactor, air, w);
     const double g = gravityAt(altMsl);
     const Vec3 vRel = v - w;
     const double V = vRel.norm();

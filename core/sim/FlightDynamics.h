@@ -65,21 +65,30 @@ private:
     FlightState railDerivative(double t, const FlightState& y, FlightDiagnostics* d) const;
     FlightState freeDerivative(double t, const FlightState& y, FlightDiagnostics* d) const;
     FlightState descentDerivative(double t, const FlightState& y, FlightDiagnostics* d) const;
-    // The moment of off-axis thrust (FlightSetup::thrustMoment) in the world frame, R the body
-    // -> world rotation; zero for motors on the axis and symmetric clusters of like motors. On
-    // the rail the rail carries it.
-    Eigen::Vector3d thrustTorque(double t, const Eigen::Matrix3d& R) const;
+    // The moment of off-axis thrust (FlightSetup::thrustMoment, `moment`) in the world frame, R
+    // the body -> world rotation; zero for motors on the axis and symmetric clusters of like
+    // motors. On the rail the rail carries it.
+    static Eigen::Vector3d thrustTorque(const LateralOffset& moment, const Eigen::Matrix3d& R);
     // Axial drag coefficient at Mach `mach` from the chosen drag model, given the build-up's
     // value `buildUp` at this condition and its zero-alpha part `buildUpCd0`.
     double axialCoefficient(double mach, bool burning, double buildUp, double buildUpCd0) const;
-    // setup.massAt(t) and setup.gravityAt(altitude), the same values, with what does not change
-    // during the flight computed once.
+    // What depends on the time alone: setup.massAt(t), setup.thrustAndMoment(t) and the wind's
+    // gust factor at t, the same values, with what does not change during the flight computed
+    // once. The last time's are kept: the integrator evaluates two stages of every step at the
+    // step's end (Dormand-Prince's c_6 = c_7 = 1), and the observer revisits step ends.
+    struct TimeTerms {
+        double t = std::numeric_limits<double>::quiet_NaN();  // NaN: none yet (NaN != any t)
+        MassProperties mass;
+        FlightSetup::Thrust thrust;
+        double gustFactor = 1;
+    };
+    const TimeTerms& timeTerms(double t) const;
     MassProperties massAt(double t) const;
-    double thrustAt(double t) const;
+    FlightSetup::Thrust thrustAt(double t) const;
     double gravityAt(double altitudeMsl_m) const;
-    // The air at altitude z above the rail's foot and the wind there at time t (world frame),
-    // from the flight's AltitudeTable.
-    void airAndWind(double z_m, double t, AirState& air, Eigen::Vector3d& wind) const;
+    // The air at altitude z above the rail's foot and the wind there with the gust factor
+    // `gust` (world frame), from the flight's AltitudeTable.
+    void airAndWind(double z_m, double gust, AirState& air, Eigen::Vector3d& wind) const;
 
     const FlightSetup& s_;
     Eigen::Vector3d rail_;
@@ -90,6 +99,7 @@ private:
     double normalGravity_ = 0;  // at the site's latitude
     mutable double dampingCg_ = std::numeric_limits<double>::quiet_NaN();  // CG of dampingFactor_ (NaN: none yet)
     mutable double dampingFactor_ = 0;   // AeroModel::pitchDampingFactor(dampingCg_)
+    mutable TimeTerms timeTerms_;  // of the last time asked (one flight, one thread)
     mutable AltitudeTable altitudeTable_;  // fills itself as the flight climbs (one flight, one thread)
 };
 

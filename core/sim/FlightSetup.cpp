@@ -12,28 +12,27 @@
 
 namespace loft {
 
-double FlightSetup::thrust(double t) const
+double FlightSetup::copyThrust(const MountedMotor& m, double t) const
 {
+    if (!(t >= m.ignition_s))
+        return 0.0;
     const double s = perturbation.burnTimeScale;
-    double f = 0;
-    for (const MountedMotor& m : motors)
-        if (t >= m.ignition_s)
-            f += m.copies() * perturbation.thrustScale / s * m.motor.thrust((t - m.ignition_s) / s);
-    return f;
+    return perturbation.thrustScale / s * m.motor.thrust((t - m.ignition_s) / s);
 }
 
-LateralOffset FlightSetup::thrustMoment(double t) const
+FlightSetup::Thrust FlightSetup::thrustAndMoment(double t) const
 {
-    const double s = perturbation.burnTimeScale;
-    LateralOffset moment;  // (y, z) components of the body-frame moment
+    Thrust out;
     for (const MountedMotor& m : motors) {
-        if (t < m.ignition_s || (m.lever.y_m == 0 && m.lever.z_m == 0))
+        if (!(t >= m.ignition_s))
             continue;
-        const double f = perturbation.thrustScale / s * m.motor.thrust((t - m.ignition_s) / s);
-        moment.y_m += m.lever.z_m * f;
-        moment.z_m -= m.lever.y_m * f;
+        const double f = copyThrust(m, t);
+        out.force_n += m.copies() * f;
+        // (y, z) components of the body-frame moment of the copies' equal thrusts at their lever
+        out.moment.y_m += m.lever.z_m * f;
+        out.moment.z_m -= m.lever.y_m * f;
     }
-    return moment;
+    return out;
 }
 
 MassProperties FlightSetup::massAt(double t) const

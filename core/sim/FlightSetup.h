@@ -108,13 +108,24 @@ struct FlightSetup {
     // Every motor at its loaded mass (before any ignition), about the nose tip.
     MassProperties loadedMotorMass() const;
     // Thrust at time t including the perturbation, N (every burning motor, every copy).
-    double thrust(double t) const;
+    double thrust(double t) const { return thrustAndMoment(t).force_n; }
     // The moment of the thrust about the body's axis line at time t, body frame (N m): each
     // motor's copies push along +x at their offsets (y, z), so r x F = (0, z F, -y F) summed; the
     // axial part of the lever is parallel to the thrust and adds nothing, so the moment is the
     // same about any point of the axis (the CG). Exactly zero for symmetric clusters and booster
     // sets of like motors (MountedMotor::lever), so those fly as they did on the axis.
-    LateralOffset thrustMoment(double t) const;
+    LateralOffset thrustMoment(double t) const { return thrustAndMoment(t).moment; }
+    // Both of the above from one pass over the motors, each motor's curve read once (what the
+    // 6-DOF right-hand side takes at every evaluation).
+    struct Thrust {
+        double force_n = 0;
+        LateralOffset moment;
+    };
+    Thrust thrustAndMoment(double t) const;
+    // The thrust of one copy of motor m at time t, N: the curve at the motor's own time
+    // (t - ignition) / burnTimeScale, times thrustScale / burnTimeScale (the impulse scales with
+    // thrustScale only); 0 before its ignition. The one statement of the per-copy formula.
+    double copyThrust(const MountedMotor& m, double t) const;
     // Whole-body mass properties at time t (dry + motors), CG from the nose tip.
     MassProperties massAt(double t) const;
     // Flight time of motor i's burnout (ignition + burn time, scaled); infinite if it never fires.

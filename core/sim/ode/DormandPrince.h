@@ -189,56 +189,86 @@ private:
             .matrix();
     }
 
-    // The integrated components of a state: all N as a fixed-size block (the full model), or
-    // the first active_ (frozen components, Tolerance::activeComponents). Element by element the
-    // arithmetic is the same either way; only its cost differs.
-    struct AllComponents {
-        template <class V>
-        auto operator()(V& v) const { return v.template head<N>(); }
-    };
-    struct FirstComponents {
-        int m;
-        template <class V>
-        auto operator()(V& v) const { return v.head(m); }
-    };
+    // The stage combinations are plain loops over the integrated components on the vectors'
+    // storage: all N, a count known at compile time (M = N), or the first active_ (M = 0, frozen
+    // components, Tolerance::activeComponents). The compiler vectorises them, where Eigen keeps
+    // a fixed size that is not a multiple of its packet (13) scalar and runs a runtime-sized
+    // block through a generic loop. Each element is summed in the order the tableau's row is
+    // written, as the vector expressions did, so the numbers are the same to the bit.
+    //
+    // out = y + h (w_0 k_0 + ... + w_{K-1} k_{K-1}) on the first n components.
+    template <int K>
+    static void combine(int n, double* __restrict out, const double* __restrict y, double h,
+                        const double (&w)[K], const double* const (&k)[K])
+    {
+        for (int i = 0; i < n; ++i) {
+            double sum = w[0] * k[0][i];
+            for (int j = 1; j < K; ++j)
+                sum += w[j] * k[j][i];
+            out[i] = y[i] + h * sum;
+        }
+    }
+    static bool allFinite(int n, const double* v)
+    {
+        bool finite = true;
+        for (int i = 0; i < n; ++i)
+            finite = finite && std::isfinite(v[i]);
+        return finite;
+    }
 
     // Stages 2..7 of a step of size h from (t, yStep_) with k_[0] = f(t, yStep_); writes
-    // k_[1..6] and yNew_ (its active components: the frozen ones were set at the start).
+    // k_[1..6] and yNew_ (its first n components: the frozen ones were set at the start).
     // Returns false if anything integrated came out non-finite.
-    template <class F, class Sel>
-    bool attemptStep(F& f, double t, double h, Sel s)
+    template <int M, class F>
+    bool attemptStep(F& f, double t, double h)
     {
         using namespace dopri5;
-        const State& y = yStep_;
-        s(yTmp_) = s(y) + h * (a[1][0] * s(k_[0]));
+        const int n = M > 0 ? M : active_;
+        const double* y = yStep_.data();
+        const double *k0 = k_[0].data(), *k1 = k_[1].data(), *k2 = k_[2].data(), *k3 = k_[3].data(),
+                     *k4 = k_[4].data(), *k5 = k_[5].data();
+        combine<1>(n, yTmp_.data(), y, h, {a[1][0]}, {k0});
         k_[1] = f(t + c[1] * h, static_cast<const State&>(yTmp_));
-        s(yTmp_) = s(y) + h * (a[2][0] * s(k_[0]) + a[2][1] * s(k_[1]));
+        combine<2>(n, yTmp_.data(), y, h, {a[2][0], a[2][1]}, {k0, k1});
         k_[2] = f(t + c[2] * h, static_cast<const State&>(yTmp_));
-        s(yTmp_) = s(y) + h * (a[3][0] * s(k_[0]) + a[3][1] * s(k_[1]) + a[3][2] * s(k_[2]));
+        combine<3>(n, yTmp_.data(), y, h, {a[3][0], a[3][1], a[3][2]}, {k0, k1, k2});
         k_[3] = f(t + c[3] * h, static_cast<const State&>(yTmp_));
-        s(yTmp_) = s(y) + h * (a[4][0] * s(k_[0]) + a[4][1] * s(k_[1]) + a[4][2] * s(k_[2])
-                               + a[4][3] * s(k_[3]));
+        combine<4>(n, yTmp_.data(), y, h, {a[4][0], a[4][1], a[4][2], a[4][3]}, {k0, k1, k2, k3});
         k_[4] = f(t + c[4] * h, static_cast<const State&>(yTmp_));
-        s(yTmp_) = s(y) + h * (a[5][0] * s(k_[0]) + a[5][1] * s(k_[1]) + a[5][2] * s(k_[2])
-                               + a[5][3] * s(k_[3]) + a[5][4] * s(k_[4]));
+        combine<5>(n, yTmp_.data(), y, h, {a[5][0], a[5][1], a[5][2], a[5][3], a[5][4]},
+                   {k0, k1, k2, k3, k4});
         k_[5] = f(t + c[5] * h, static_cast<const State&>(yTmp_));
-        s(yNew_) = s(y) + h * (a[6][0] * s(k_[0]) + a[6][2] * s(k_[2]) + a[6][3] * s(k_[3])
-                               + a[6][4] * s(k_[4]) + a[6][5] * s(k_[5]));
+        combine<5>(n, yNew_.data(), y, h, {a[6][0], a[6][2], a[6][3], a[6][4], a[6][5]},
+                   {k0, k2, k3, k4, k5});
         k_[6] = f(t + h, static_cast<const State&>(yNew_));
         // A non-finite stage makes anything it enters with a non-zero weight non-finite: k_[2..5]
         // enter yNew_ (b_i != 0); k_[1] (b_2 = 0, and weight 0 in the error estimate) and k_[6]
         // (b_7 = 0; with a fixed step no error estimate is formed) are checked themselves.
-        return s(yNew_).allFinite() && s(k_[1]).allFinite() && s(k_[6]).allFinite();
+        return allFinite(n, yNew_.data()) && allFinite(n, k1) && allFinite(n, k_[6].data());
     }
 
-    template <class Sel>
-    double errorNorm(double h, const Tolerance& tol, Sel s) const
+    // RMS over all N components of the error estimate h sum e_i k_i over the mixed scale
+    // (scale()); the frozen components count as exact (0).
+    template <int M>
+    double errorNorm(double h, const Tolerance& tol) const
     {
         using namespace dopri5;
-        State err = State::Zero();  // frozen components: exact
-        s(err) = h * (e[0] * s(k_[0]) + e[2] * s(k_[2]) + e[3] * s(k_[3]) + e[4] * s(k_[4])
-                      + e[5] * s(k_[5]) + e[6] * s(k_[6]));
-        return rms(err.cwiseQuotient(scale(tol, yStep_, yNew_)));
+        const int n = M > 0 ? M : active_;
+        const double *k0 = k_[0].data(), *k2 = k_[2].data(), *k3 = k_[3].data(), *k4 = k_[4].data(),
+                     *k5 = k_[5].data(), *k6 = k_[6].data();
+        const double *y0 = yStep_.data(), *y1 = yNew_.data(), *atol = atol_.data();
+        const double rtol = tol.rtol;
+        State q = State::Zero();
+        double* __restrict qd = q.data();
+        for (int i = 0; i < n; ++i) {
+            const double err = h * (e[0] * k0[i] + e[2] * k2[i] + e[3] * k3[i] + e[4] * k4[i]
+                                    + e[5] * k5[i] + e[6] * k6[i]);
+            const double a0 = std::abs(y0[i]), a1 = std::abs(y1[i]);
+            const double sc = atol[i] + rtol * (a0 < a1 ? a1 : a0);  // std::max, as cwiseMax
+            constexpr double tiny = std::numeric_limits<double>::min();
+            qd[i] = err / (sc < tiny ? tiny : sc);
+        }
+        return rms(q);
     }
 
     // A step attempt and its error norm (0 for a fixed step); false if non-finite.
@@ -247,11 +277,11 @@ private:
     {
         bool ok;
         if (active_ == N) {
-            ok = attemptStep(f, t, h, AllComponents{});
-            err = ok && !fixed ? errorNorm(h, tol, AllComponents{}) : 0.0;
+            ok = attemptStep<N>(f, t, h);
+            err = ok && !fixed ? errorNorm<N>(h, tol) : 0.0;
         } else {
-            ok = attemptStep(f, t, h, FirstComponents{active_});
-            err = ok && !fixed ? errorNorm(h, tol, FirstComponents{active_}) : 0.0;
+            ok = attemptStep<0>(f, t, h);
+            err = ok && !fixed ? errorNorm<0>(h, tol) : 0.0;
         }
         return ok && std::isfinite(err);
     }
