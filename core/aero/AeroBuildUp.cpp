@@ -271,6 +271,8 @@ double AeroBuildUp::stepDrag(double mach, double reynoldsPerMetre) const
     // height (Hoerner, Fluid-Dynamic Drag, 1965, ch. 8: protuberances submerged in the boundary
     // layer, 1/7-power profile). Without this a 3 mm step on a 57 mm tube would cost as much
     // drag as the whole nose and fins together.
+    if (steps_.empty())  // a smooth body: nothing to evaluate (the hot path of most rockets)
+        return 0.0;
     const double stag = drag::stagnation(mach), base = baseDragPerArea(mach) * aRef_;
     double cd = 0;
     for (const BodyStep& st : steps_) {

@@ -31,6 +31,10 @@ FlightDynamics::FlightDynamics(const FlightSetup& setup)
     // Motor::thrust is 0 past the curve's last point, i.e. for (t - ignition) / scale beyond the
     // burn time: past the last burnout by more than rounding (1e-9 relative) for every motor.
     thrustEnd_ = spentTime_ + 1e-9 * std::max(1.0, std::abs(spentTime_));
+    refArea_ = setup.geometry.referenceArea_m2();
+    // Whether the drag model is the build-up's at every Mach and motor state: userZeroLiftCd's
+    // answer (a value or none) depends on the model and the tables present, not on the Mach.
+    buildUpDragOnly_ = !setup.userZeroLiftCd(0.0, false) && !setup.userZeroLiftCd(0.0, true);
 }
 
 FlightSetup::Thrust FlightDynamics::thrustAt(double t) const
@@ -104,6 +108,8 @@ FlightState FlightDynamics::derivative(FlightPhase phase, double t, const Flight
 double FlightDynamics::axialCoefficient(double mach, bool burning, double buildUp,
                                         double buildUpCd0) const
 {
+    if (buildUpDragOnly_)
+        return buildUp * s_.perturbation.cdScale;
     const std::optional<double> cd0 = s_.userZeroLiftCd(mach, burning);
     if (!cd0)
         return buildUp * s_.perturbation.cdScale;
@@ -139,7 +145,7 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
     const double ca = axialCoefficient(fc.mach, fc.motorBurning, ac.ca, ac.cd0);
     // Only the axial part of the air force acts along the rail; the rail carries the rest.
     const double drag = 0.5 * air.density_kgm3 * std::abs(vAlong) * vAlong
-                        * s_.geometry.referenceArea_m2() * ca;
+                        * refArea_ * ca;
     // Only gravity's component along the rail acts on the rocket (seed-errata 7).
     double a = (thrust - drag) / m.mass_kg - g * rail_.z();
     const double s = p.dot(rail_), sDot = v.dot(rail_);
@@ -230,7 +236,7 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         if (s_.aero->hasRollDependentFins() && crossNorm > 1e-9 * V)
             fc.crossFlowAngle_rad = std::atan2(cross.dot(R.col(2)), cross.dot(R.col(1)));
         const AeroCoefficients ac = s_.aero->evaluate(fc);
-        const double qA = 0.5 * air.density_kgm3 * V * V * s_.geometry.referenceArea_m2();
+        const double qA = 0.5 * air.density_kgm3 * V * V * refArea_;
         const double refLen = s_.geometry.referenceLength_m();
         const double ca = axialCoefficient(fc.mach, fc.motorBurning, ac.ca, ac.cd0);
         const double cn = ac.cn * s_.perturbation.cnaScale;

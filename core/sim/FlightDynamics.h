@@ -97,6 +97,8 @@ private:
     double spentTime_ = 0;      // from then on
     double thrustEnd_ = 0;      // past this no motor thrusts (spentTime_ and a margin for rounding)
     double normalGravity_ = 0;  // at the site's latitude
+    double refArea_ = 0;        // setup.geometry.referenceArea_m2()
+    bool buildUpDragOnly_ = true;  // no user C_D at any Mach (axialCoefficient: the build-up's)
     mutable double dampingCg_ = std::numeric_limits<double>::quiet_NaN();  // CG of dampingFactor_ (NaN: none yet)
     mutable double dampingFactor_ = 0;   // AeroModel::pitchDampingFactor(dampingCg_)
     mutable TimeTerms timeTerms_;  // of the last time asked (one flight, one thread)

@@ -66,6 +66,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <new>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -208,6 +209,15 @@ private:
             out[i] = y[i] + h * sum;
         }
     }
+    // k = f(t, y) with f's result built in k's storage (guaranteed copy elision of the returned
+    // prvalue): no copy of the state per evaluation. State is trivially destructible, so its
+    // storage may be reused without ending the old object first.
+    template <class F>
+    static void evaluate(F& f, double t, const State& y, State& k)
+    {
+        static_assert(std::is_trivially_destructible_v<State>, "the stage storage is reused in place");
+        ::new (static_cast<void*>(&k)) State(f(t, y));
+    }
     static bool allFinite(int n, const double* v)
     {
         bool finite = true;
@@ -228,19 +238,19 @@ private:
         const double *k0 = k_[0].data(), *k1 = k_[1].data(), *k2 = k_[2].data(), *k3 = k_[3].data(),
                      *k4 = k_[4].data(), *k5 = k_[5].data();
         combine<1>(n, yTmp_.data(), y, h, {a[1][0]}, {k0});
-        k_[1] = f(t + c[1] * h, static_cast<const State&>(yTmp_));
+        evaluate(f, t + c[1] * h, yTmp_, k_[1]);
         combine<2>(n, yTmp_.data(), y, h, {a[2][0], a[2][1]}, {k0, k1});
-        k_[2] = f(t + c[2] * h, static_cast<const State&>(yTmp_));
+        evaluate(f, t + c[2] * h, yTmp_, k_[2]);
         combine<3>(n, yTmp_.data(), y, h, {a[3][0], a[3][1], a[3][2]}, {k0, k1, k2});
-        k_[3] = f(t + c[3] * h, static_cast<const State&>(yTmp_));
+        evaluate(f, t + c[3] * h, yTmp_, k_[3]);
         combine<4>(n, yTmp_.data(), y, h, {a[4][0], a[4][1], a[4][2], a[4][3]}, {k0, k1, k2, k3});
-        k_[4] = f(t + c[4] * h, static_cast<const State&>(yTmp_));
+        evaluate(f, t + c[4] * h, yTmp_, k_[4]);
         combine<5>(n, yTmp_.data(), y, h, {a[5][0], a[5][1], a[5][2], a[5][3], a[5][4]},
                    {k0, k1, k2, k3, k4});
-        k_[5] = f(t + c[5] * h, static_cast<const State&>(yTmp_));
+        evaluate(f, t + c[5] * h, yTmp_, k_[5]);
         combine<5>(n, yNew_.data(), y, h, {a[6][0], a[6][2], a[6][3], a[6][4], a[6][5]},
                    {k0, k2, k3, k4, k5});
-        k_[6] = f(t + h, static_cast<const State&>(yNew_));
+        evaluate(f, t + h, yNew_, k_[6]);
         // A non-finite stage makes anything it enters with a non-zero weight non-finite: k_[2..5]
         // enter yNew_ (b_i != 0); k_[1] (b_2 = 0, and weight 0 in the error estimate) and k_[6]
         // (b_7 = 0; with a fixed step no error estimate is formed) are checked themselves.
@@ -298,7 +308,7 @@ private:
         double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
         h0 = std::min(h0, hCap);
         yTmp_ = yStep_ + (dir * h0) * k_[0];
-        k_[1] = f(t + dir * h0, static_cast<const State&>(yTmp_));
+        evaluate(f, t + dir * h0, yTmp_, k_[1]);
         k_[1].tail(N - active_).setZero();
         ++evals;
         if (!k_[1].allFinite())
@@ -448,7 +458,7 @@ typename DormandPrince<N>::Outcome DormandPrince<N>::integrate(F&& f, double t0,
     const double maxStep = tol.maxStep > 0 ? tol.maxStep : std::numeric_limits<double>::infinity();
     const double hMin = 16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(tEnd));
 
-    k_[0] = f(t0, static_cast<const State&>(yStep_));
+    evaluate(f, t0, yStep_, k_[0]);
     out.evaluations = 1;
     if (!k_[0].allFinite())
         return fail(message("right-hand side is non-finite at the initial state", t0, 0));
