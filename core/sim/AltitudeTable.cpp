@@ -38,7 +38,8 @@ AltitudeTable::Node& AltitudeTable::node(size_t k)
     return n;
 }
 
-void AltitudeTable::at(double z, AirState& air, WindSample& meanWind)
+template <bool AllFields>
+void AltitudeTable::lookup(double z, AirState& air, WindSample& meanWind)
 {
     const double u = (z - kMinAltitude_m) * (1.0 / kStep_m);
     if (!(u >= 0.0 && u < static_cast<double>(kNodes - 1))) {
@@ -57,13 +58,25 @@ void AltitudeTable::at(double z, AirState& air, WindSample& meanWind)
     }
     const Node& a = a0 ? a0[0] : node(k);
     const Node& n1 = a0 ? a0[1] : node(k + 1);
-    air.temperature_K = lerp(a.air.temperature_K, n1.air.temperature_K, f);
-    air.pressure_Pa = lerp(a.air.pressure_Pa, n1.air.pressure_Pa, f);
+    if constexpr (AllFields) {
+        air.temperature_K = lerp(a.air.temperature_K, n1.air.temperature_K, f);
+        air.pressure_Pa = lerp(a.air.pressure_Pa, n1.air.pressure_Pa, f);
+    }
     air.density_kgm3 = lerp(a.air.density_kgm3, n1.air.density_kgm3, f);
     air.speedOfSound_mps = lerp(a.air.speedOfSound_mps, n1.air.speedOfSound_mps, f);
     air.dynamicViscosity_Pas = lerp(a.air.dynamicViscosity_Pas, n1.air.dynamicViscosity_Pas, f);
     meanWind.east_mps = lerp(a.wind.east_mps, n1.wind.east_mps, f);
     meanWind.north_mps = lerp(a.wind.north_mps, n1.wind.north_mps, f);
+}
+
+void AltitudeTable::at(double z, AirState& air, WindSample& meanWind)
+{
+    lookup<true>(z, air, meanWind);
+}
+
+void AltitudeTable::motionAt(double z, AirState& air, WindSample& meanWind)
+{
+    lookup<false>(z, air, meanWind);
 }
 
 } // namespace loft

@@ -44,6 +44,10 @@ public:
 
     // Air at siteElevation + z and the mean wind at max(0, z), z above the foot of the rail.
     void at(double z_m, AirState& air, WindSample& meanWind);
+    // As at(), only the air the equations of motion read: density, speed of sound and dynamic
+    // viscosity (the same values); temperature and pressure are left as they are (the hot path
+    // of every right-hand side: two interpolations fewer).
+    void motionAt(double z_m, AirState& air, WindSample& meanWind);
 
 private:
     struct Node {
@@ -58,6 +62,8 @@ private:
         Node nodes[kBlock];
     };
     Node& node(size_t k);  // node k at kMinAltitude_m + k kStep_m, computed if not yet done
+    template <bool AllFields>
+    void lookup(double z_m, AirState& air, WindSample& meanWind);
 
     const Atmosphere& atmosphere_;
     const WindModel& wind_;

@@ -70,7 +70,7 @@ const FlightDynamics::TimeTerms& FlightDynamics::timeTerms(double t) const
 void FlightDynamics::airAndWind(double z, double gust, AirState& air, Vec3& wind) const
 {
     WindSample mean;
-    altitudeTable_.at(z, air, mean);
+    altitudeTable_.motionAt(z, air, mean);  // density, speed of sound, viscosity: all that is read
     // WindModel::velocityAt's gust factor on the tabulated mean (1 exactly in a steady wind).
     wind = Vec3(mean.east_mps * gust, mean.north_mps * gust, 0.0);
 }

@@ -86,8 +86,9 @@ private:
     MassProperties massAt(double t) const;
     FlightSetup::Thrust thrustAt(double t) const;
     double gravityAt(double altitudeMsl_m) const;
-    // The air at altitude z above the rail's foot and the wind there with the gust factor
-    // `gust` (world frame), from the flight's AltitudeTable.
+    // The air at altitude z above the rail's foot (density, speed of sound and viscosity:
+    // AltitudeTable::motionAt; temperature and pressure are not filled) and the wind there with
+    // the gust factor `gust` (world frame), from the flight's AltitudeTable.
     void airAndWind(double z_m, double gust, AirState& air, Eigen::Vector3d& wind) const;
 
     const FlightSetup& s_;

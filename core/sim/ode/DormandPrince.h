@@ -218,11 +218,14 @@ private:
         static_assert(std::is_trivially_destructible_v<State>, "the stage storage is reused in place");
         ::new (static_cast<void*>(&k)) State(f(t, y));
     }
-    static bool allFinite(int n, const double* v)
+    // Whether the first n elements of a, b and c are all finite (|x| <= max is false for NaN and
+    // infinities), in one pass without branches.
+    static bool allFinite(int n, const double* a, const double* b, const double* c)
     {
+        constexpr double big = std::numeric_limits<double>::max();
         bool finite = true;
         for (int i = 0; i < n; ++i)
-            finite = finite && std::isfinite(v[i]);
+            finite = finite & (std::abs(a[i]) <= big) & (std::abs(b[i]) <= big) & (std::abs(c[i]) <= big);
         return finite;
     }
 
@@ -254,7 +257,7 @@ private:
         // A non-finite stage makes anything it enters with a non-zero weight non-finite: k_[2..5]
         // enter yNew_ (b_i != 0); k_[1] (b_2 = 0, and weight 0 in the error estimate) and k_[6]
         // (b_7 = 0; with a fixed step no error estimate is formed) are checked themselves.
-        return allFinite(n, yNew_.data()) && allFinite(n, k1) && allFinite(n, k_[6].data());
+        return allFinite(n, yNew_.data(), k1, k_[6].data());
     }
 
     // RMS over all N components of the error estimate h sum e_i k_i over the mixed scale
