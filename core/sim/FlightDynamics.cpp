@@ -180,7 +180,7 @@ Eigen::Vector3d FlightDynamics::thrustTorque(const LateralOffset& m, const Eigen
 
 FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, FlightDiagnostics* d) const
 {
-    FlightState dy = FlightState::Zero();
+    FlightState dy;  // every component is set below
     const Vec3 p = y.segment<3>(state::Position), v = y.segment<3>(state::Velocity), L = y.segment<3>(state::AngularMomentum);
     const Eigen::Quaterniond q = orientation(y);
     const Eigen::Matrix3d R = q.toRotationMatrix();  // Eigen's is the correct 1 - 2(y^2 + z^2) form (errata 1)
@@ -209,8 +209,7 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
 
     Vec3 force = thrust * axis - m.mass_kg * g * Vec3::UnitZ();  // thrust along +x (errata: eq. 41)
     Vec3 torque = thrustTorque(th.moment, R);
-    FlightDiagnostics local;
-    FlightDiagnostics& dg = d ? *d : local;
+    FlightDiagnostics& dg = d ? *d : scratch_;  // every field the 6-DOF sets is set below
     dg.cp_m = m.cg_m;
     if (V > 1e-3) {
         const double cosA = std::clamp(axis.dot(vRel) / V, -1.0, 1.0);

@@ -103,6 +103,7 @@ private:
     mutable double dampingCg_ = std::numeric_limits<double>::quiet_NaN();  // CG of dampingFactor_ (NaN: none yet)
     mutable double dampingFactor_ = 0;   // AeroModel::pitchDampingFactor(dampingCg_)
     mutable TimeTerms timeTerms_;  // of the last time asked (one flight, one thread)
+    mutable FlightDiagnostics scratch_;  // freeDerivative's diagnostics when the caller wants none
     mutable AltitudeTable altitudeTable_;  // fills itself as the flight climbs (one flight, one thread)
 };
 
