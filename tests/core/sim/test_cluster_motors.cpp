@@ -126,6 +126,21 @@ private slots:
         LOFT_COMPARE_ABS(s.thrustMoment(0.5).z_m, -2.0, 1e-12);
         // t = 1.5, B burnt out: M_z = -0.05 * 100 = -5 N m.
         LOFT_COMPARE_ABS(s.thrustMoment(1.5).z_m, -5.0, 1e-12);
+        // The one pass the 6-DOF right-hand side takes gives both: 100 + 60 = 160 N with -2 N m
+        // at t = 0.5, 100 N with -5 N m at t = 1.5; and, thrust scaled by 1.1 and the time axis
+        // by 2 (thrust / 2, the impulse kept times 1.1), at t = 1.0 (each motor's own time 0.5):
+        // 1.1 * 160 / 2 = 88 N and 1.1 * -2 / 2 = -1.1 N m.
+        const FlightSetup::Thrust both = s.thrustAndMoment(0.5), late = s.thrustAndMoment(1.5);
+        LOFT_COMPARE_ABS(both.force_n, 160.0, 1e-12);
+        LOFT_COMPARE_ABS(both.moment.z_m, -2.0, 1e-12);
+        LOFT_COMPARE_ABS(late.force_n, 100.0, 1e-12);
+        LOFT_COMPARE_ABS(late.moment.z_m, -5.0, 1e-12);
+        FlightSetup scaled = s;
+        scaled.perturbation.thrustScale = 1.1;
+        scaled.perturbation.burnTimeScale = 2;
+        LOFT_COMPARE_ABS(scaled.thrustAndMoment(1.0).force_n, 88.0, 1e-12);
+        LOFT_COMPARE_ABS(scaled.thrustAndMoment(1.0).moment.z_m, -1.1, 1e-12);
+        LOFT_COMPARE_ABS(scaled.thrust(1.0), 88.0, 1e-12);
         // A on z = +50 mm instead: M_y = z F = +5 N m at t = 1.5.
         s.motors.front().setInstances({{0, 0.05}});
         LOFT_COMPARE_ABS(s.thrustMoment(1.5).y_m, 5.0, 1e-12);
