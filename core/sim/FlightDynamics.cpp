@@ -31,11 +31,15 @@ FlightDynamics::FlightDynamics(const FlightSetup& setup)
     // Motor::thrust is 0 past the curve's last point, i.e. for (t - ignition) / scale beyond the
     // burn time: past the last burnout by more than rounding (1e-9 relative) for every motor.
     thrustEnd_ = spentTime_ + 1e-9 * std::max(1.0, std::abs(spentTime_));
+    refArea_ = setup.geometry.referenceArea_m2();
+    // Whether the drag model is the build-up's at every Mach and motor state: userZeroLiftCd's
+    // answer (a value or none) depends on the model and the tables present, not on the Mach.
+    buildUpDragOnly_ = !setup.userZeroLiftCd(0.0, false) && !setup.userZeroLiftCd(0.0, true);
 }
 
-double FlightDynamics::thrustAt(double t) const
+FlightSetup::Thrust FlightDynamics::thrustAt(double t) const
 {
-    return t > thrustEnd_ ? 0.0 : s_.thrust(t);
+    return t > thrustEnd_ ? FlightSetup::Thrust{} : s_.thrustAndMoment(t);
 }
 
 MassProperties FlightDynamics::massAt(double t) const
@@ -52,13 +56,23 @@ double FlightDynamics::gravityAt(double altitudeMsl_m) const
     return s_.uniformGravity_mps2 > 0 ? s_.uniformGravity_mps2 : gravityAtAltitude(normalGravity_, altitudeMsl_m);
 }
 
-void FlightDynamics::airAndWind(double z, double t, AirState& air, Vec3& wind) const
+const FlightDynamics::TimeTerms& FlightDynamics::timeTerms(double t) const
+{
+    if (t != timeTerms_.t) {
+        timeTerms_.t = t;
+        timeTerms_.mass = massAt(t);
+        timeTerms_.thrust = thrustAt(t);
+        timeTerms_.gustFactor = s_.wind.gustFactorAt(t);
+    }
+    return timeTerms_;
+}
+
+void FlightDynamics::airAndWind(double z, double gust, AirState& air, Vec3& wind) const
 {
     WindSample mean;
-    altitudeTable_.at(z, air, mean);
+    altitudeTable_.motionAt(z, air, mean);  // density, speed of sound, viscosity: all that is read
     // WindModel::velocityAt's gust factor on the tabulated mean (1 exactly in a steady wind).
-    const double factor = s_.wind.gustFactorAt(t);
-    wind = Vec3(mean.east_mps * factor, mean.north_mps * factor, 0.0);
+    wind = Vec3(mean.east_mps * gust, mean.north_mps * gust, 0.0);
 }
 
 FlightState FlightDynamics::initialState() const
@@ -94,6 +108,8 @@ FlightState FlightDynamics::derivative(FlightPhase phase, double t, const Flight
 double FlightDynamics::axialCoefficient(double mach, bool burning, double buildUp,
                                         double buildUpCd0) const
 {
+    if (buildUpDragOnly_)
+        return buildUp * s_.perturbation.cdScale;
     const std::optional<double> cd0 = s_.userZeroLiftCd(mach, burning);
     if (!cd0)
         return buildUp * s_.perturbation.cdScale;
@@ -109,12 +125,13 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
 {
     FlightState dy = FlightState::Zero();
     const Vec3 p = y.segment<3>(state::Position), v = y.segment<3>(state::Velocity);
-    const MassProperties m = massAt(t);
+    const TimeTerms& tt = timeTerms(t);
+    const MassProperties& m = tt.mass;
     AirState air;
     Vec3 w;
-    airAndWind(p.z(), t, air, w);
+    airAndWind(p.z(), tt.gustFactor, air, w);
     const double g = gravityAt(s_.siteElevation_m + p.z());
-    const double thrust = thrustAt(t);
+    const double thrust = tt.thrust.force_n;
     const Vec3 vRel = v - w;
     const double V = vRel.norm();
     const double vAlong = vRel.dot(rail_);
@@ -128,7 +145,7 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
     const double ca = axialCoefficient(fc.mach, fc.motorBurning, ac.ca, ac.cd0);
     // Only the axial part of the air force acts along the rail; the rail carries the rest.
     const double drag = 0.5 * air.density_kgm3 * std::abs(vAlong) * vAlong
-                        * s_.geometry.referenceArea_m2() * ca;
+                        * refArea_ * ca;
     // Only gravity's component along the rail acts on the rocket (seed-errata 7).
     double a = (thrust - drag) / m.mass_kg - g * rail_.z();
     const double s = p.dot(rail_), sDot = v.dot(rail_);
@@ -154,11 +171,8 @@ FlightState FlightDynamics::railDerivative(double t, const FlightState& y, Fligh
     return dy;
 }
 
-Eigen::Vector3d FlightDynamics::thrustTorque(double t, const Eigen::Matrix3d& R) const
+Eigen::Vector3d FlightDynamics::thrustTorque(const LateralOffset& m, const Eigen::Matrix3d& R)
 {
-    if (t > thrustEnd_)  // no motor pushes (see thrustAt)
-        return Vec3::Zero();
-    const LateralOffset m = s_.thrustMoment(t);
     if (m.y_m == 0 && m.z_m == 0)
         return Vec3::Zero();
     return R.col(1) * m.y_m + R.col(2) * m.z_m;
@@ -166,17 +180,19 @@ Eigen::Vector3d FlightDynamics::thrustTorque(double t, const Eigen::Matrix3d& R)
 
 FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, FlightDiagnostics* d) const
 {
-    FlightState dy = FlightState::Zero();
+    FlightState dy;  // every component is set below
     const Vec3 p = y.segment<3>(state::Position), v = y.segment<3>(state::Velocity), L = y.segment<3>(state::AngularMomentum);
     const Eigen::Quaterniond q = orientation(y);
     const Eigen::Matrix3d R = q.toRotationMatrix();  // Eigen's is the correct 1 - 2(y^2 + z^2) form (errata 1)
-    const MassProperties m = massAt(t);
+    const TimeTerms& tt = timeTerms(t);
+    const MassProperties& m = tt.mass;
     const double altMsl = s_.siteElevation_m + p.z();
     AirState air;
     Vec3 w;
-    airAndWind(p.z(), t, air, w);
+    airAndWind(p.z(), tt.gustFactor, air, w);
     const double g = gravityAt(altMsl);
-    const double thrust = thrustAt(t);
+    const FlightSetup::Thrust& th = tt.thrust;
+    const double thrust = th.force_n;
     const Vec3 vRel = v - w;
     const double V = vRel.norm();
     const Vec3 axis = R.col(0);  // body x in world
@@ -192,9 +208,8 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
     const Vec3 omegaPerp = omega - rollRate * axis;
 
     Vec3 force = thrust * axis - m.mass_kg * g * Vec3::UnitZ();  // thrust along +x (errata: eq. 41)
-    Vec3 torque = thrustTorque(t, R);
-    FlightDiagnostics local;
-    FlightDiagnostics& dg = d ? *d : local;
+    Vec3 torque = thrustTorque(th.moment, R);
+    FlightDiagnostics& dg = d ? *d : scratch_;  // every field the 6-DOF sets is set below
     dg.cp_m = m.cg_m;
     if (V > 1e-3) {
         const double cosA = std::clamp(axis.dot(vRel) / V, -1.0, 1.0);
@@ -220,7 +235,7 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         if (s_.aero->hasRollDependentFins() && crossNorm > 1e-9 * V)
             fc.crossFlowAngle_rad = std::atan2(cross.dot(R.col(2)), cross.dot(R.col(1)));
         const AeroCoefficients ac = s_.aero->evaluate(fc);
-        const double qA = 0.5 * air.density_kgm3 * V * V * s_.geometry.referenceArea_m2();
+        const double qA = 0.5 * air.density_kgm3 * V * V * refArea_;
         const double refLen = s_.geometry.referenceLength_m();
         const double ca = axialCoefficient(fc.mach, fc.motorBurning, ac.ca, ac.cd0);
         const double cn = ac.cn * s_.perturbation.cnaScale;
@@ -278,11 +293,12 @@ FlightState FlightDynamics::descentDerivative(double t, const FlightState& y, Fl
 {
     FlightState dy = FlightState::Zero();
     const Vec3 p = y.segment<3>(state::Position), v = y.segment<3>(state::Velocity);
-    const MassProperties m = massAt(t);
+    const TimeTerms& tt = timeTerms(t);
+    const MassProperties& m = tt.mass;
     const double altMsl = s_.siteElevation_m + p.z();
     AirState air;
     Vec3 w;
-    airAndWind(p.z(), t, air, w);
+    airAndWind(p.z(), tt.gustFactor, air, w);
     const double g = gravityAt(altMsl);
     const Vec3 vRel = v - w;
     const double V = vRel.norm();
