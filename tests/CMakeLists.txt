@@ -28,11 +28,13 @@ function(loft_add_test source label link)
 endfunction()
 
 # What a domain's tests need beyond the domain: reading their designs from .loft files (io),
-# flying them (sim), and the samples CSV whose bytes show a Monte Carlo run independent of its
+# flying them (sim; ork's fly each configuration), and the samples CSV whose bytes show a Monte Carlo run independent of its
 # thread count (report); calibration's read their designs (io).
 set(test_extras_montecarlo loft_io loft_report)
 set(test_extras_files loft_sim)
 set(test_extras_calibration loft_io)
+# The .ork import's configurations are checked by flying them, and carried through a .loft.
+set(test_extras_ork loft_sim loft_io)
 
 file(GLOB core_domains LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/core/*")
 foreach(dir ${core_domains})

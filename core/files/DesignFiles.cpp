@@ -25,59 +25,10 @@ std::string lowerExtension(const std::string& path)
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     return ext;
 }
-StoredFlightResults storedResults(const OrkStoredSimulation& s)
-{
-    StoredFlightResults r;
-    if (!s.hasFlightData)
-        return r;
-    r.apogee_m = s.maxAltitude_m;
-    r.maxVelocity_mps = s.maxVelocity_mps;
-    r.timeToApogee_s = s.timeToApogee_s;
-    r.optimumDelay_s = s.optimumDelay_s;
-    r.groundHitVelocity_mps = s.groundHitVelocity_mps;
-    r.flightTime_s = s.flightTime_s;
-    return r;
-}
-
-// The stored simulation's design with the exact motor curve OpenRocket flew (digest-matched,
-// clusters folded), which a library reference alone could not name. Every stored simulation
-// becomes an entry of the simulations list with its own motor, conditions and options and
-// OpenRocket's results; the selected one is active. The rocket is the selected simulation's
-// configuration (Loft's design has one rocket for all its simulations).
+// The whole design, every configuration and stored simulation (ork/OrkFile.h readOrkFile).
 Design openOrk(const std::string& path, Warnings* warnings, const std::string& simulation)
 {
-    auto flightOf = [&](const std::string& which, Warnings* w) {
-        OrkFlight f = readOrkFlight(path, which, w);
-        if (f.motor)
-            f.design.motor = std::make_shared<const Motor>(*f.motor);
-        return f;
-    };
-    OrkFlight selected = flightOf(simulation, warnings);
-    Design d = std::move(selected.design);
-    const std::vector<OrkStoredSimulation> stored = listOrkSimulations(path, nullptr);
-    if (stored.empty())
-        return d;  // no stored simulation: Design's one default entry takes the design's settings
-    d.simulations.clear();
-    for (const OrkStoredSimulation& s : stored) {
-        const std::string number = std::to_string(s.number);
-        SimulationCase c;
-        if (s.number == selected.stored.number) {
-            c = captureSimulation(d, s.name);
-            d.activeSimulation = static_cast<int>(d.simulations.size());
-        } else {
-            // Its warnings would repeat the selected one's (same rocket); they are not listed.
-            c = captureSimulation(flightOf(number, nullptr).design, s.name);
-        }
-        // OpenRocket lets two simulations share a name; the list's names are unique.
-        for (const SimulationCase& other : d.simulations)
-            if (other.name == c.name)
-                c.name += " (" + number + ")";
-        if (c.name.empty())
-            c.name = "Simulation " + number;
-        c.openRocket = storedResults(s);
-        d.simulations.push_back(std::move(c));
-    }
-    return d;
+    return readOrkFile(path, warnings, simulation);
 }
 
 // The .loft design with simulation `simulation` (number or name) active.

@@ -5,6 +5,7 @@
 #include "model/PodSet.h"
 #include "motor/MotorLibrary.h"
 #include "ork/OrkContainer.h"
+#include "ork/OrkFlightBuilder.h"
 #include "ork/OrkMotors.h"
 #include "ork/OrkRocketReader.h"
 #include "ork/OrkSimulationReader.h"
@@ -118,15 +119,6 @@ int selectSimulation(const Document& d, const std::vector<pugi::xml_node>& sims,
                          + (sims.empty() ? std::string("; the file stores none") : "; it has " + names));
 }
 
-std::string formatDelay(const OrkMotorRef& r)
-{
-    if (!r.delay_s)
-        return "none";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", *r.delay_s);
-    return buf;
-}
-
 // The Loft stage holding `c`, or null.
 Stage* stageOf(Component* c)
 {
@@ -223,7 +215,7 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
     std::vector<const OrkMountedMotor*> used;
     std::set<const Component*> unfolded;  // cluster mounts whose motors fly one per tube
     for (const OrkMountedMotor& m : rocket.motors) {
-        const std::string what = m.ref.manufacturer + " " + m.ref.designation + "-" + formatDelay(m.ref);
+        const std::string what = m.ref.manufacturer + " " + m.ref.designation + "-" + orkDelayText(m.ref.delay_s, "none");
         if (m.standIn || !m.mount) {
             f.notModelled.push_back("motor " + what + " in a pod or booster set is not fired");
             ctx.warn({}, "motor", "motor " + what + " sits in a part kept as mass only: it is not fired");
@@ -342,8 +334,9 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
 
 } // namespace
 
-OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, Warnings* warnings)
+OrkFlight buildOrkFlight(const std::string& path, const OrkFlightRequest& request, Warnings* warnings)
 {
+    const std::string& simulation = request.simulation;
     Document d;
     load(path, warnings, d);
     const OrkXmlContext& ctx = *d.ctx;
@@ -363,12 +356,18 @@ OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, 
         if (configId.empty())
             ctx.warn(sim, "configid", "the simulation names no motor configuration: it flies without motors");
     }
+    if (request.configId)
+        configId = *request.configId;
     OrkConfiguration config = index >= 0 && configId.empty() ? OrkConfiguration{}
                                                               : readOrkConfiguration(d.rocket, configId);
+    if (request.allStages)
+        config.stageActive.clear();
+    f.configId = config.id;
     OrkRocket rocket = readOrkRocket(ctx, d.rocket, config);
     f.design.rocket = std::move(rocket.rocket);
     f.design.sourcePath = path;
     f.activeStages = static_cast<int>(rocket.activeStageNumbers.size());
+    f.stageNumbers = rocket.activeStageNumbers;
     f.notModelled = rocket.notModelled;
     const std::vector<const BoosterSet*> separating = separatingBoosterSets(*f.design.rocket);
     f.design.rocket->visit([&](const Component& c) {
@@ -400,22 +399,16 @@ OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, 
     return f;
 }
 
-Design readOrkFile(const std::string& path, Warnings* warnings, const std::string& simulation)
+OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, Warnings* warnings)
 {
-    OrkFlight f = readOrkFlight(path, simulation, warnings);
-    // A design names its motor by reference; say where that differs from what OpenRocket flew.
-    if (warnings && f.motor && f.libraryMotor) {
-        const std::string& ref = f.design.motorRef;
-        if (f.burnCount > 1 || f.motor->designation != f.libraryMotor->designation)
-            warnings->push_back({{path, 0, "motor"}, "the configuration burns " + f.motor->designation
-                                                         + "; the design's motor is only " + ref});
-        const Motor* resolved = MotorLibrary::bundled().find(ref);
-        if (resolved && resolved != f.libraryMotor)
-            warnings->push_back({{path, 0, "motor"},
-                                 "motor '" + ref + "' resolves to another curve of that designation than "
-                                 "the one OpenRocket's digest names (" + f.libraryMotor->digest.substr(0, 8) + ")"});
-    }
-    return std::move(f.design);
+    return buildOrkFlight(path, OrkFlightRequest{simulation, std::nullopt, false}, warnings);
+}
+
+std::vector<OrkConfigurationEntry> listOrkConfigurations(const std::string& path)
+{
+    Document d;
+    load(path, nullptr, d);
+    return readOrkConfigurations(d.rocket, d.root.child("simulations"));
 }
 
 std::vector<OrkStoredSimulation> listOrkSimulations(const std::string& path, Warnings* warnings)

@@ -128,6 +128,8 @@ struct OrkFlight {
     int burnCount = 0;                 // motors in the combined motor (a cluster of 4: 4)
     OrkStoredSimulation stored;        // the selected simulation (number 0: the file has none)
     int activeStages = 1;              // stages in the flown configuration
+    std::vector<int> stageNumbers;     // OpenRocket's number of each stage of the tree, top first
+    std::string configId;              // the motor configuration flown (empty: none)
     // Why this flight cannot equal OpenRocket's by construction (staging not simulated, pods,
     // simulation extensions, motors not found). Empty: fully modelled.
     std::vector<std::string> notModelled;
@@ -144,8 +146,22 @@ struct OrkFlight {
 // InputError for an unreadable file or an unknown simulation (the message lists the names).
 OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, Warnings* warnings);
 
-// The design alone (readOrkFlight(...).design). Its motorRef names the primary motor
-// ("Estes:A8"); a configuration of several motors keeps only the first there (warned).
+// The whole design (what openDesign and the .ork -> .loft conversion read; OrkDesignReader.cpp):
+//  - the rocket with every stage, its mounts holding the motors of the configuration the
+//    selected simulation flies (`simulation` as readOrkFlight's);
+//  - Design::configurations: every motor configuration OpenRocket lists, named as OpenRocket
+//    shows it (its <name>, else "[C6-7; B6-0]", made unique), the stages it switches off;
+//  - per configuration, each stage above the aft-most and each pod/booster set holds its
+//    MountMotor (model/MotorConfiguration.h): the curve by digest, delay, plugged ("none"),
+//    ignition event and delay;
+//  - Design::simulations: every stored simulation with OpenRocket's results, its
+//    configuration, and its motor that of the aft-most stage its configuration flies (the
+//    motors that stage lights at launch folded into one, Design::motor, as readOrkFlight's);
+//    the selected one active.
+// Flying simulation N of it (simulationDesign, then resolveDesign) flies readOrkFlight(N)'s
+// rocket except where a configuration changes more than motors (OrkDesignReader.cpp lists it).
+// Its motorRef names the primary motor ("Estes:A8"); a configuration of several motors keeps
+// only the first there (warned).
 Design readOrkFile(const std::string& path, Warnings* warnings, const std::string& simulation = {});
 
 // Every stored simulation with OpenRocket's results, in file order.

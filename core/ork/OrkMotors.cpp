@@ -1,5 +1,7 @@
 #include "ork/OrkMotors.h"
 
+#include "ork/OrkXmlContext.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -21,6 +23,23 @@ bool sameDigest(const Motor& m, const std::string& digest)
 }
 
 } // namespace
+
+std::string orkDelayText(const std::optional<double>& delay_s, const std::string& plugged)
+{
+    if (!delay_s)
+        return plugged;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", *delay_s);
+    return buf;
+}
+
+std::string orkDelayText(const std::string& delayElement, const std::string& plugged)
+{
+    if (delayElement.empty() || delayElement == "none")
+        return plugged;
+    const auto v = OrkXmlContext::parseNumber(delayElement);
+    return v ? orkDelayText(v, plugged) : delayElement;
+}
 
 OrkMotorMatch matchOrkMotor(const OrkMotorRef& ref, const MotorLibrary& library)
 {

@@ -1,9 +1,9 @@
 #include "ork/OrkSimulationReader.h"
 
+#include "ork/OrkMotors.h"
 #include "util/Angles.h"
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 namespace loft {
@@ -26,18 +26,6 @@ double numberOrNan(const std::string& s)
     return OrkXmlContext::parseNumber(s).value_or(NAN);
 }
 
-// "3" for 3.0, "6.5", "none": the way the motor list of the examples is written.
-std::string delayText(const pugi::xml_node& motor)
-{
-    const std::string d = OrkXmlContext::text(motor, "delay").value_or("none");
-    const auto v = OrkXmlContext::parseNumber(d);
-    if (!v)
-        return d;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", *v);
-    return buf;
-}
-
 void collectMotors(const pugi::xml_node& e, const std::string& configId, std::vector<std::string>& out)
 {
     for (const pugi::xml_node& ch : e.children()) {
@@ -45,7 +33,7 @@ void collectMotors(const pugi::xml_node& e, const std::string& configId, std::ve
             for (const pugi::xml_node& m : ch.children("motor"))
                 if (configId == m.attribute("configid").value())
                     out.push_back(OrkXmlContext::text(m, "manufacturer").value_or("") + " "
-                                  + OrkXmlContext::text(m, "designation").value_or("") + "-" + delayText(m));
+                                  + OrkXmlContext::text(m, "designation").value_or("") + "-" + orkDelayText(OrkXmlContext::text(m, "delay").value_or("none"), "none"));
         } else if (std::string(ch.name()) == "subcomponents") {
             for (const pugi::xml_node& c : ch.children())
                 collectMotors(c, configId, out);
