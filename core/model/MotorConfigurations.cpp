@@ -60,7 +60,44 @@ void applyToSet(PodSet& s, const MountMotor& m)
     }
 }
 
+// The motor a mount holds as built (Stage and PodSet name it alike).
+template <class Mount>
+MountMotor ownMotor(const Mount& s)
+{
+    MountMotor m;
+    m.motorRef = s.motorRef;
+    m.motorSettings = s.motorSettings;
+    m.motor = s.motor;
+    return m;
+}
+
 } // namespace
+
+MountMotor carriedMotor(const Stage& s, const std::string& name)
+{
+    const auto it = s.configurationMotors.find(name);
+    if (!name.empty() && it != s.configurationMotors.end())
+        return it->second;
+    MountMotor m = ownMotor(s);
+    m.ejectionDelay_s = s.prop(Stage::MotorDelayP);
+    m.plugged = s.prop(Stage::MotorPluggedP) != 0;
+    m.ignitionEvent = s.ignitionEvent();
+    m.ignitionDelay_s = s.ignitionDelay_s();
+    return m;
+}
+
+MountMotor carriedMotor(const PodSet& s, const std::string& name)
+{
+    const auto it = s.configurationMotors.find(name);
+    if (!name.empty() && it != s.configurationMotors.end())
+        return it->second;
+    MountMotor m = ownMotor(s);
+    if (s.type() == ComponentType::BoosterSet) {
+        m.ejectionDelay_s = s.prop(BoosterSet::MotorDelayP);
+        m.plugged = s.prop(BoosterSet::MotorPluggedP) != 0;
+    }
+    return m;
+}
 
 Design configuredDesign(const Design& d)
 {

@@ -3,6 +3,7 @@
 // the design a configuration flies, renaming and removing one across every mount. The one place
 // that turns a configuration into the rocket that flies.
 #include "model/Design.h"
+#include "model/PodSet.h"
 
 #include <string>
 
@@ -24,6 +25,13 @@ const MotorConfiguration* findConfiguration(const Design& d, const std::string& 
 // "configuration") when the name is not one of d.configurations, or when it switches off every
 // stage.
 Design configuredDesign(const Design& d);
+
+// The motor a stage (or a pod / booster set) carries in configuration `name`: its entry for it,
+// else its own as built (for a stage its motor_delay, motor_plugged, ignition_event and
+// ignition_delay; for a booster set its motor_delay and motor_plugged). configuredDesign puts
+// exactly this motor in place; an empty `name` is as built.
+MountMotor carriedMotor(const Stage& s, const std::string& name);
+MountMotor carriedMotor(const PodSet& s, const std::string& name);
 
 // Renames configuration `from` to `to` everywhere (the list, every mount's entries, every
 // simulation that flies it). Returns false (and changes nothing) if `from` does not exist or `to`

@@ -15,6 +15,7 @@
 // and the import's per-flight substitutes (a motor Loft carries but does not fire, as mass; a
 // recovery device that never deploys because every motor is plugged, as mass; a cluster folded
 // into one tube).
+#include "model/MotorConfigurations.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
 #include "model/Simulations.h"
@@ -58,37 +59,6 @@ std::vector<PodSet*> setsOf(Rocket& r)
             out.push_back(static_cast<PodSet*>(&c));
     });
     return out;
-}
-
-// The motor a stage or a pod / booster set holds (Stage and PodSet name it alike).
-template <class Mount>
-MountMotor heldMotor(const Mount& s)
-{
-    MountMotor m;
-    m.motorRef = s.motorRef;
-    m.motorSettings = s.motorSettings;
-    m.motor = s.motor;
-    return m;
-}
-
-MountMotor stageMount(const Stage& s)
-{
-    MountMotor m = heldMotor(s);
-    m.ejectionDelay_s = s.prop(Stage::MotorDelayP);
-    m.plugged = s.prop(Stage::MotorPluggedP) != 0;
-    m.ignitionEvent = static_cast<IgnitionEvent>(static_cast<int>(s.prop(Stage::IgnitionEventP)));
-    m.ignitionDelay_s = s.prop(Stage::IgnitionDelayP);
-    return m;
-}
-
-MountMotor setMount(const PodSet& s)
-{
-    MountMotor m = heldMotor(s);
-    if (s.type() == ComponentType::BoosterSet) {
-        m.ejectionDelay_s = s.prop(BoosterSet::MotorDelayP);
-        m.plugged = s.prop(BoosterSet::MotorPluggedP) != 0;
-    }
-    return m;
 }
 
 // Stage names are how a configuration names the stages it switches off: made unique.
@@ -204,9 +174,9 @@ Design readOrkFile(const std::string& path, Warnings* warnings, const std::strin
         }
         // The aft-most stage's motor is each simulation's own.
         for (std::size_t i = 0; i + 1 < stages.size(); ++i)
-            stages[i]->configurationMotors[mc.name] = stageMount(*cStages[i]);
+            stages[i]->configurationMotors[mc.name] = carriedMotor(*cStages[i], {});
         for (std::size_t i = 0; i < sets.size(); ++i)
-            sets[i]->configurationMotors[mc.name] = setMount(*cSets[i]);
+            sets[i]->configurationMotors[mc.name] = carriedMotor(*cSets[i], {});
     }
     auto configurationOf = [&](const std::string& id) {
         const auto it = nameOfId.find(id);

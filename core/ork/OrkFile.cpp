@@ -312,6 +312,10 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
         return;
     }
     f.libraryMotor = sorted.front().motor;
+    // One motor lit at launch is its library curve, which OpenRocket's digest names (an export
+    // writes it, so the curve comes back; a fold of several has no digest).
+    if (sorted.size() == 1 && sorted.front().count == 1 && sorted.front().ignition_s == 0)
+        f.motor->digest = sorted.front().motor->digest;
     f.burnCount = 0;
     for (const OrkBurn& b : sorted)
         f.burnCount += b.count;

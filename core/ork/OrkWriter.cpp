@@ -13,12 +13,14 @@
 #include "model/Simulations.h"
 #include "model/Transition.h"
 #include "motor/ResolveMotor.h"
+#include "ork/OrkConfigurationPlan.h"
 #include "util/AtomicFile.h"
 #include "util/UtcTime.h"
 
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -30,19 +32,17 @@ namespace loft {
 
 namespace {
 
-// OpenRocket reads configuration ids as UUIDs: one per simulation, numbered from 1.
-std::string configId(std::size_t simulation)
-{
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "6c6f6674-0000-4000-8000-%012zu", simulation + 1);
-    return buf;
-}
+// OpenRocket's names of SeparationEvent's values, in its order (model/StagingEvents.h).
+const char* const kSeparationEvents[] = {"ejection", "burnout", "upperignition", "launch", "never"};
 
+// The shortest text that reads back as exactly `v` (std::to_chars: locale-independent, so an
+// export read again flies the same numbers; OpenRocket's own files hold such texts, e.g.
+// "5.000000000000004E-4").
 std::string num(double v)
 {
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%.12g", std::isfinite(v) ? v : 0.0);
-    return buf;
+    const auto r = std::to_chars(buf, buf + sizeof buf, std::isfinite(v) ? v : 0.0);
+    return std::string(buf, r.ptr);
 }
 
 pugi::xml_node text(pugi::xml_node parent, const char* name, const std::string& value)
@@ -72,7 +72,6 @@ private:
     // One OpenRocket motor configuration and simulation per Loft simulation: its settings (the
     // design as that simulation flies it, model/Simulations.h) and its motor, if it resolved.
     struct Config {
-        std::string id;
         std::string name;
         Design settings;
         std::optional<Motor> motor;
@@ -80,8 +79,8 @@ private:
     const Design& design_;
     Warnings* warnings_;
     const Motor* activeMotor_;
-    const Component* mount_ = nullptr;
     std::vector<Config> configs_;
+    OrkConfigurationPlan plan_;  // OpenRocket's configurations and each mount's motors in them
 
     void warn(const std::string& field, const std::string& message) const
     {
@@ -92,11 +91,9 @@ private:
     // <element type="type" density="...">name</element> of density property `index`.
     void material(pugi::xml_node e, const Component& c, const char* element, int index, const char* type);
     void component(pugi::xml_node parent, const Component& c);
-    void motorMount(pugi::xml_node e, const Component& tube);
-    void simulation(pugi::xml_node sims, const Config& config);
-    void findMount();
+    void motorMount(pugi::xml_node e, const std::vector<OrkPlannedMotor>& motors, const Component& tube);
+    void simulation(pugi::xml_node sims, const Config& config, const OrkPlannedConfiguration& orConfig);
     void collectConfigs();
-    bool anyMotor() const;
 };
 
 void Writer::common(pugi::xml_node e, const Component& c, bool positioned)
@@ -131,26 +128,16 @@ void Writer::material(pugi::xml_node e, const Component& c, const char* element,
     m.append_attribute("density") = num(c.prop(index)).c_str();
 }
 
-void Writer::findMount()
-{
-    // The tube that holds the design's motor, as the flight puts it there (the aft-most stage's
-    // mount: model/Assembly.h findDesignMotorMount); upper stages' mounts hold their own motors.
-    mount_ = findDesignMotorMount(*design_.rocket).tube;
-}
-
-void Writer::motorMount(pugi::xml_node e, const Component& tube)
+void Writer::motorMount(pugi::xml_node e, const std::vector<OrkPlannedMotor>& motors, const Component& tube)
 {
     pugi::xml_node mm = e.append_child("motormount");
     text(mm, "ignitionevent", "automatic");
     number(mm, "ignitiondelay", 0);
     number(mm, "overhang", tube.props().get("motor_overhang"));
-    for (const Config& c : configs_) {
-        if (!c.motor)
-            continue;
-        const Motor& motor = *c.motor;
-        const SimulationOptions& o = c.settings.options;
+    for (const OrkPlannedMotor& p : motors) {
+        const Motor& motor = p.motor;
         pugi::xml_node m = mm.append_child("motor");
-        m.append_attribute("configid") = c.id.c_str();
+        m.append_attribute("configid") = p.configId.c_str();
         std::string type = motor.motorType;
         std::transform(type.begin(), type.end(), type.begin(), [](unsigned char ch) { return std::tolower(ch); });
         text(m, "type", type == "single-use" ? "single" : type.empty() ? "unknown" : type);
@@ -161,16 +148,13 @@ void Writer::motorMount(pugi::xml_node e, const Component& tube)
         number(m, "diameter", motor.diameter_m);
         number(m, "length", motor.length_m);
         // A plugged motor has no ejection charge: OpenRocket's delay "none".
-        text(m, "delay", o.get(SimulationOptions::MotorPlugged) != 0 ? std::string("none")
-                                                                     : num(o.get(SimulationOptions::MotorDelay)));
+        text(m, "delay", p.delay_s ? num(*p.delay_s) : std::string("none"));
     }
-    for (const Config& c : configs_) {
-        if (!c.motor)
-            continue;
+    for (const OrkPlannedMotor& p : motors) {
         pugi::xml_node ic = mm.append_child("ignitionconfiguration");
-        ic.append_attribute("configid") = c.id.c_str();
-        text(ic, "ignitionevent", "automatic");
-        number(ic, "ignitiondelay", 0);
+        ic.append_attribute("configid") = p.configId.c_str();
+        text(ic, "ignitionevent", p.ignitionEvent);
+        number(ic, "ignitiondelay", p.ignitionDelay_s);
     }
 }
 
@@ -239,8 +223,8 @@ void Writer::component(pugi::xml_node parent, const Component& c)
             number(e, "clusterscale", p.get("cluster_scale"));
             number(e, "clusterrotation", radToDeg(p.get("cluster_rotation")));
         }
-        if (&c == mount_ && anyMotor())
-            motorMount(e, c);
+        if (const auto it = plan_.mounts.find(&c); it != plan_.mounts.end())
+            motorMount(e, it->second, c);
         break;
     }
     case T::TrapezoidalFinSet:
@@ -379,9 +363,8 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         number(e, "radiusoffset", set.radialDistance_m()).append_attribute("method") = "free";
         number(e, "angleoffset", set.angleOffset_rad() * kDegreesPerRadian).append_attribute("method") = "relative";
         if (booster) {
-            static const char* const events[] = {"ejection", "burnout", "upperignition", "launch", "never"};
             const auto& b = static_cast<const BoosterSet&>(c);
-            text(e, "separationevent", events[std::clamp(b.separationEvent(), 0, 4)]);
+            text(e, "separationevent", kSeparationEvents[std::clamp(b.separationEvent(), 0, 4)]);
             number(e, "separationdelay", b.separationDelay_s());
         }
         break;
@@ -397,7 +380,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
     }
 }
 
-void Writer::simulation(pugi::xml_node sims, const Config& config)
+void Writer::simulation(pugi::xml_node sims, const Config& config, const OrkPlannedConfiguration& orConfig)
 {
     const LaunchConditions& lc = config.settings.conditions;
     pugi::xml_node s = sims.append_child("simulation");
@@ -406,7 +389,7 @@ void Writer::simulation(pugi::xml_node sims, const Config& config)
     text(s, "simulator", "RK4Simulator");
     text(s, "calculator", "BarrowmanCalculator");
     pugi::xml_node c = s.append_child("conditions");
-    text(c, "configid", config.motor && mount_ ? config.id : "");
+    text(c, "configid", orConfig.anyMotor ? orConfig.id : "");
     // OpenRocket's rod length is the distance the rocket moves on it (Design.h, RailExitChoice):
     // under Loft's aft-guide rule that is the rail less the aft guide's distance from the aft end.
     double rodTravel = lc.get(LaunchConditions::RailLength);
@@ -461,21 +444,12 @@ void Writer::simulation(pugi::xml_node sims, const Config& config)
     number(c, "maxtime", config.settings.options.get(SimulationOptions::MaxTime));
 }
 
-bool Writer::anyMotor() const
-{
-    for (const Config& c : configs_)
-        if (c.motor)
-            return true;
-    return false;
-}
-
 void Writer::collectConfigs()
 {
     const std::size_t n = std::max<std::size_t>(1, design_.simulations.size());
     for (std::size_t i = 0; i < n; ++i) {
         const bool active = design_.simulations.empty() || static_cast<int>(i) == design_.activeSimulation;
-        Config c{configId(i),
-                 design_.simulations.empty() ? std::string("Simulation 1") : design_.simulations[i].name,
+        Config c{design_.simulations.empty() ? std::string("Simulation 1") : design_.simulations[i].name,
                  design_.simulations.empty() ? design_ : simulationDesign(design_, static_cast<int>(i)),
                  {}};
         // The exact curve given for the active simulation, else the one the simulation holds,
@@ -505,9 +479,13 @@ std::string Writer::run()
     if (!design_.rocket)
         throw InputError({design_.sourcePath, 0, "rocket"}, "the design has no rocket");
     collectConfigs();
-    findMount();
-    if (anyMotor() && !mount_)
-        warn("motor", "the rocket has no tube to hold the motor; it is left out");
+    std::vector<OrkSimulationMotor> motors;
+    for (const Config& c : configs_)
+        motors.push_back({c.settings.configuration, c.motor ? &*c.motor : nullptr,
+                          c.settings.options.get(SimulationOptions::MotorPlugged) != 0,
+                          c.settings.options.get(SimulationOptions::MotorDelay)});
+    const std::size_t active = design_.simulations.empty() ? 0 : static_cast<std::size_t>(std::max(0, design_.activeSimulation));
+    plan_ = planOrkConfigurations(design_, motors, active, warnings_);
 
     pugi::xml_document doc;
     pugi::xml_node decl = doc.append_child(pugi::node_declaration);
@@ -523,16 +501,19 @@ std::string Writer::run()
         text(r, "designer", rocket.designer);
     if (!rocket.comment.empty())
         text(r, "comment", rocket.comment);
-    for (std::size_t k = 0; k < configs_.size(); ++k) {
+    for (std::size_t k = 0; k < plan_.configurations.size(); ++k) {
+        const OrkPlannedConfiguration& pc = plan_.configurations[k];
         pugi::xml_node mc = r.append_child("motorconfiguration");
-        mc.append_attribute("configid") = configs_[k].id.c_str();
+        mc.append_attribute("configid") = pc.id.c_str();
         // The active simulation's configuration is the one OpenRocket opens with.
-        if (design_.simulations.empty() || static_cast<int>(k) == design_.activeSimulation)
+        if (active < plan_.ofSimulation.size() && plan_.ofSimulation[active] == k)
             mc.append_attribute("default") = "true";
-        for (std::size_t i = 0; i < rocket.childCount(); ++i) {
+        if (!pc.name.empty())
+            text(mc, "name", pc.name);
+        for (std::size_t i = 0; i < pc.stageActive.size(); ++i) {
             pugi::xml_node st = mc.append_child("stage");
             st.append_attribute("number") = static_cast<int>(i);
-            st.append_attribute("active") = "true";
+            st.append_attribute("active") = pc.stageActive[i] ? "true" : "false";
         }
     }
     text(r, "referencetype", "maximum");
@@ -558,13 +539,17 @@ std::string Writer::run()
         pugi::xml_node st = stages.append_child("stage");
         text(st, "name", s->name());
         assembly(st, *s);
+        // How it separates from the stage above (OpenRocket's separation rule of this stage).
+        const auto& stage = static_cast<const Stage&>(*s);
+        text(st, "separationevent", kSeparationEvents[std::clamp(static_cast<int>(stage.separationEvent()), 0, 4)]);
+        number(st, "separationdelay", stage.separationDelay_s());
         pugi::xml_node parts = st.append_child("subcomponents");
         for (const auto& c : s->children())
             component(parts, *c);
     }
     pugi::xml_node sims = root.append_child("simulations");
-    for (const Config& c : configs_)
-        simulation(sims, c);
+    for (std::size_t i = 0; i < configs_.size(); ++i)
+        simulation(sims, configs_[i], plan_.configurations[plan_.ofSimulation[i]]);
     std::ostringstream out;
     doc.save(out, "  ", pugi::format_default, pugi::encoding_utf8);
     return out.str();

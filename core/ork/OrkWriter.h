@@ -5,15 +5,19 @@
 // open it. Only elements that OpenRocket's own files use are written.
 //
 // Written: the rocket tree (every Loft component has an OpenRocket counterpart), materials by
-// name and density, finishes, mass, CG and C_D overrides with their "subcomponents" flags (a stage's override
-// covers its parts, as in Loft), the motor as one motor configuration on the motor mount (manufacturer, designation,
-// OpenRocket digest when the bundled curve has one, ejection delay) and the launch conditions
-// (rod, wind, site, ISA or site atmosphere) of every simulation of the design's list, each as a
-// motor configuration and a simulation of its name (the active one the default configuration). Loft-only settings (integrator
+// name and density, finishes, mass, CG and C_D overrides with their "subcomponents" flags (a
+// stage's override covers its parts, as in Loft), each stage's separation rule, the motor
+// configurations (OrkConfigurationPlan.h: one per Loft configuration and simulation motor, named
+// as the configuration, its switched-off stages inactive; every mount's motor in each, with its
+// delay and ignition; manufacturer, designation and OpenRocket digest when the curve has one) and
+// the launch conditions (rod, wind, site, ISA or site atmosphere) of every simulation of the
+// design's list, each a simulation of its name flying its configuration (the active one's the
+// default). Numbers are written as the shortest text that reads back exactly. Loft-only settings (integrator
 // tolerance, drag model choice, Monte Carlo dispersions, wind levels' turbulence, inertia
 // overrides, the weather file, launch time and Monte Carlo launch window) have no OpenRocket
 // element and are listed as warnings (saveDesign, files/DesignFiles.h, first turns a weather
-// file's profile into what OpenRocket holds).
+// file's profile into what OpenRocket holds). A motor folded from several OpenRocket motors
+// (OrkFile.h) is written as one motor of its designation, which OpenRocket cannot find.
 //
 // Units as in OpenRocket files: SI, angles in degrees except the wind direction (radians).
 // A motor reference that does not resolve is left out with a warning. Throws InputError if the

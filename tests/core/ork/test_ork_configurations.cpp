@@ -10,6 +10,7 @@
 #include "model/PodSet.h"
 #include "model/Simulations.h"
 #include "ork/OrkFile.h"
+#include "ork/OrkWriter.h"
 #include "sim/FlightSimulator.h"
 #include "sim/ResolvedDesign.h"
 
@@ -120,6 +121,8 @@ private slots:
     void switchedOffStagesAreTheConfigurations();
     void switchedOffBoosterFliesTheStagesAbove();
     void orkToLoftRoundTrip();
+    void exportKeepsConfigurationsAndFlights_data();
+    void exportKeepsConfigurationsAndFlights();
 };
 
 void TestOrkConfigurations::everySimulationFliesItsConfiguration_data()
@@ -216,6 +219,15 @@ void TestOrkConfigurations::switchedOffBoosterFliesTheStagesAbove()
         QVERIFY2(sameFlight(r, fly(all.design, all.motor ? &*all.motor : nullptr), 1e-9, &why), qPrintable(why));
         QCOMPARE(r.branches.size(), std::size_t(2));
     }
+    // Exported, the switched-off stage stays switched off and the middle stage burns the
+    // simulation's motor in that configuration.
+    const std::string exported = writeOrk(dir, "exported.ork", serializeOrk(d, &w));
+    QVERIFY(!exported.empty());
+    const Design back = readOrkFile(exported, &w);
+    const MotorConfiguration* backOff = findConfiguration(back, c.configuration);
+    QVERIFY(backOff);
+    QCOMPARE(backOff->inactiveStages, off->inactiveStages);
+    QVERIFY2(sameFlight(fly(simulationDesign(back, 2), nullptr), actual, 1e-9, &why), qPrintable(why));
 }
 
 void TestOrkConfigurations::configurationsAreNamedAsOpenRocketShowsThem()
@@ -318,6 +330,52 @@ void TestOrkConfigurations::orkToLoftRoundTrip()
     QCOMPARE(back.simulations.size(), d.simulations.size());
     for (std::size_t i = 0; i < d.simulations.size(); ++i)
         QCOMPARE(back.simulations[i].configuration, d.simulations[i].configuration);
+}
+
+void TestOrkConfigurations::exportKeepsConfigurationsAndFlights_data()
+{
+    QTest::addColumn<QString>("file");
+    for (const QString& f : multiConfigurationFiles())
+        QTest::newRow(qPrintable(QFileInfo(f).fileName())) << f;
+}
+
+void TestOrkConfigurations::exportKeepsConfigurationsAndFlights()
+{
+    // Written as .ork (OrkWriter) and read back: the same configurations (names, switched-off
+    // stages), each simulation on the same one, and each simulation's flight.
+    QFETCH(QString, file);
+    const Design& d = wholeDesign(file).first;
+    Warnings w;
+    QTemporaryDir dir;
+    const std::string path = writeOrk(dir, "export.ork", serializeOrk(d, &w));
+    QVERIFY(!path.empty());
+    const Design back = readOrkFile(path, &w);
+    QCOMPARE(back.configurations.size(), d.configurations.size());
+    for (const MotorConfiguration& c : d.configurations) {
+        const MotorConfiguration* b = findConfiguration(back, c.name);
+        QVERIFY2(b, c.name.c_str());
+        QCOMPARE(b->inactiveStages, c.inactiveStages);
+    }
+    QCOMPARE(back.simulations.size(), d.simulations.size());
+    for (std::size_t i = 0; i < d.simulations.size(); ++i) {
+        QCOMPARE(back.simulations[i].configuration, d.simulations[i].configuration);
+        const FlightResult a = fly(simulationDesign(d, static_cast<int>(i)), nullptr);
+        const FlightResult b = fly(simulationDesign(back, static_cast<int>(i)), nullptr);
+        qInfo("#%zu: apogee %.12g / %.12g m, %zu / %zu branches", i + 1, b.apogee_m, a.apogee_m, b.branches.size(),
+              a.branches.size());
+        QString why;
+        // A simulation motor folded from several OpenRocket motors (a cluster with others, motors
+        // lit later: OrkFile.h) has no digest and is written as one <motor> of the fold's
+        // designation, which no curve has: the export cannot carry it.
+        const SimulationCase& c = d.simulations[i];
+        if (c.motor && c.motor->digest.empty())
+            QEXPECT_FAIL("", "the simulation's motor is a fold of several motors, written as one", Continue);
+        // Not of configurations: the 4-tube cluster mount's mass override comes back four times
+        // (0.00192 kg written, 0.00769 kg read), an export limit of cluster tubes found here.
+        else if (QFileInfo(file).fileName() == "Clustered motors.ork")
+            QEXPECT_FAIL("", "a cluster tube's mass override is read back once per tube", Continue);
+        QVERIFY2(sameFlight(b, a, 1e-9, &why), qPrintable(QString("#%1: ").arg(i + 1) + why));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestOrkConfigurations)
