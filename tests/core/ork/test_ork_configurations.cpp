@@ -318,18 +318,23 @@ void TestOrkConfigurations::orkToLoftRoundTrip()
     const std::string loft = (dir.path() + "/two.loft").toStdString();
     writeLoftFile(d, loft);
     const Design back = readLoftFile(loft, &w);
-    if (back.configurations.empty())
-        // TODO(cfgio): the .loft writer of this branch does not write motor configurations; the
-        // branch cfgio adds them. The integrator removes this skip after merging it.
-        QSKIP("the .loft writer does not write motor configurations yet (branch cfgio)");
+    QVERIFY(d.configurations.size() >= 2);  // its two simulations fly two configurations
     QCOMPARE(back.configurations.size(), d.configurations.size());
     for (std::size_t i = 0; i < d.configurations.size(); ++i) {
         QCOMPARE(back.configurations[i].name, d.configurations[i].name);
         QCOMPARE(back.configurations[i].inactiveStages, d.configurations[i].inactiveStages);
     }
     QCOMPARE(back.simulations.size(), d.simulations.size());
-    for (std::size_t i = 0; i < d.simulations.size(); ++i)
+    for (std::size_t i = 0; i < d.simulations.size(); ++i) {
         QCOMPARE(back.simulations[i].configuration, d.simulations[i].configuration);
+        // Each simulation flies as the imported design's: the .loft's 15 digits change the last
+        // bits of the set-up only (test_set_motor_roundtrip measures how much staged flights
+        // amplify them), so the bound is 1e-6, not the 1e-9 of the in-memory comparisons.
+        QString why;
+        const int n = static_cast<int>(i);
+        QVERIFY2(sameFlight(fly(simulationDesign(back, n), nullptr), fly(simulationDesign(d, n), nullptr), 1e-6, &why),
+                 qPrintable(why));
+    }
 }
 
 void TestOrkConfigurations::exportKeepsConfigurationsAndFlights_data()
