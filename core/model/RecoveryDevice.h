@@ -1,14 +1,16 @@
 #pragma once
 // Parachutes and streamers. Each deploys at one event: apogee (+ delay), a given altitude above
-// ground on the way down (the main of a dual deployment), or motor ejection (burnout + the
-// motor's delay). Packed, each is a cylinder of packed length and radius for mass and inertia.
+// ground on the way down (the main of a dual deployment), motor ejection (burnout + the motor's
+// delay), a separation, or launch (+ delay). Packed, each is a cylinder of packed length and radius for mass and inertia.
 #include "model/Component.h"
 
 namespace loft {
 
 // Separation: when the device's own stage separates from the stage above; LowerSeparation: when
-// the stage below separates from the device's stage (each + delay).
-enum class DeployEvent { Apogee = 0, Altitude, Ejection, Separation, LowerSeparation };
+// the stage below separates from the device's stage (each + delay). Launch: at the flight's time
+// 0 + delay (OpenRocket's "launch"), in a separated part too: its clock is the flight's. The
+// numbers are stored in files: a new event goes at the end.
+enum class DeployEvent { Apogee = 0, Altitude, Ejection, Separation, LowerSeparation, Launch };
 
 class RecoveryDevice : public Component {
 public:

@@ -561,6 +561,8 @@ std::unique_ptr<Component> OrkRocketBuilder::recovery(const pugi::xml_node& e, b
         loftEvent = static_cast<int>(DeployEvent::Separation);
     } else if (event == "lowerstageseparation") {
         loftEvent = static_cast<int>(DeployEvent::LowerSeparation);
+    } else if (event == "launch") {
+        loftEvent = static_cast<int>(DeployEvent::Launch);
     } else {
         warn(dep, "deployment at '" + event + "' is not supported; Loft deploys it at apogee");
         loftEvent = static_cast<int>(DeployEvent::Apogee);

@@ -353,8 +353,9 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         number(e, "packedradius", p.get("packed_radius"));
         number(e, "cd", r.cd());
         material(e, c, "material", Component::DensityP, "surface");
-        static const char* const events[] = {"apogee", "altitude", "ejection", "separation", "lowerstageseparation"};
-        text(e, "deployevent", events[std::clamp(static_cast<int>(r.deployEvent()), 0, 4)]);
+        // In DeployEvent's order.
+        static const char* const events[] = {"apogee", "altitude", "ejection", "separation", "lowerstageseparation", "launch"};
+        text(e, "deployevent", events[std::clamp(static_cast<int>(r.deployEvent()), 0, 5)]);
         number(e, "deployaltitude", r.deployAltitude_m());
         number(e, "deploydelay", r.deployDelay_s());
         if (chute) {

@@ -257,6 +257,8 @@ FlightResult Flight::fly(double t, FlightState y, FlightPhase phase)
                 at(id, rd.separationTime_s);
             } else if (rd.event == DeployEvent::LowerSeparation && std::isfinite(rd.lowerSeparationTime_s)) {
                 at(id, rd.lowerSeparationTime_s);
+            } else if (rd.event == DeployEvent::Launch) {
+                at(id, rd.delay_s);  // launch is the flight's time 0, a branch's clock included
             } else if (apogeeDone_ && rd.event == DeployEvent::Apogee) {
                 const double te = apogeeTime_ + rd.delay_s;
                 add(id, ode::EventDirection::Rising, [te](double tt, const FlightState&) { return tt - te; });
@@ -436,6 +438,7 @@ FlightResult Flight::fly(double t, FlightState y, FlightPhase phase)
             const bool due = (rd.event == DeployEvent::Ejection && rd.ejectionTime_s <= t)
                              || (rd.event == DeployEvent::Separation && rd.separationTime_s <= t)
                              || (rd.event == DeployEvent::LowerSeparation && rd.lowerSeparationTime_s <= t)
+                             || (rd.event == DeployEvent::Launch && rd.delay_s <= t)
                              || (apogeeDone_ && rd.event == DeployEvent::Apogee && apogeeTime_ + rd.delay_s <= t)
                              || (apogeeDone_ && rd.event == DeployEvent::Altitude && rd.altitude_m >= y[state::Up]);
             if (due && !landed)
