@@ -3,8 +3,10 @@
 // - its booster separates at 0.86 s while the two pods' A3-4 still burn (to 1.01 s) and is
 //   unstable (-0.88 cal in OpenRocket's series): a jettisoned part that tumbles under power is
 //   flown on to the ground, with a "tumble" event (OpenRocket's branch: apogee 51.4 m at 2.43 s,
-//   tumble 2.67 s, ground hit 15.96 s under the pods' parachutes, which Loft does not open: their
-//   deployment is OpenRocket's "launch" event, read as apogee + 5.35 s, after Loft's landing);
+//   tumble 2.67 s, the pods' two parachutes open at 5.35 s, OpenRocket's "launch" event + 5.35 s,
+//   at 33.7 m, ground hit 15.96 s at 3.1 m/s);
+// - its BoosterOnly simulation opens the same parachutes at launch + 5.35 s (after its 4.69 s
+//   apogee): its flight time is OpenRocket's 30.133 s within 2 %;
 // - the two pods at +120 and -120 deg push off the axis; OpenRocket does not model off-center
 //   thrust (its maintainer in openrocket/openrocket PR #3122), and flown with every motor's
 //   thrust on the axis (withAxialThrust) Loft's apogee is within 2 % of OpenRocket's 342.565 m.
@@ -63,6 +65,38 @@ private slots:
         QVERIFY(booster.flightTime_s > booster.timeToApogee_s && booster.timeToApogee_s > 0.86);
         qInfo("booster branch: apogee %.2f m at %.2f s (OpenRocket %.2f m at 2.43 s), ground hit %.2f s",
               booster.apogee_m, booster.timeToApogee_s, kOpenRocketBoosterApogee_m, booster.flightTime_s);
+    }
+
+    void podChutesOpenAtLaunchPlusDelay()
+    {
+        // OpenRocket's booster branch: two recoverydevicedeployment events at 5.35 s; its time
+        // is the flight's (launch at 0), not the separation's (0.86 s).
+        const FlightResult r = simulateFlight(poweredPods());
+        QVERIFY2(r.ok(), r.failureMessage.c_str());
+        const FlightResult& booster = r.branches.at(0);
+        int opened = 0;
+        for (const FlightEvent& e : booster.events)
+            if (e.type == "deployment") {
+                LOFT_COMPARE_ABS(e.time_s, 5.35, 1e-9);
+                ++opened;
+            }
+        QCOMPARE(opened, 2);
+        QVERIFY(booster.flightTime_s > 5.35);
+        // Its flight time is not OpenRocket's 15.958 s: Loft's booster climbs lower (the apogee
+        // above) and so opens lower, on this test's measured run 8.2 s.
+        qInfo("booster branch: ground hit %.2f s (OpenRocket 15.958 s)", booster.flightTime_s);
+    }
+
+    void boosterOnlyFlightTimeAsOpenRocket()
+    {
+        const FlightSetup s = makeFlightSetup(resolveDesign(openDesign(kFile, nullptr, "BoosterOnly [Turn off Sustainer]")));
+        const FlightResult r = simulateFlight(s);
+        QVERIFY2(r.ok(), r.failureMessage.c_str());
+        constexpr double kOpenRocketFlightTime_s = 30.133;  // stored <flightdata flighttime>
+        const double diff = (r.flightTime_s - kOpenRocketFlightTime_s) / kOpenRocketFlightTime_s;
+        qInfo("BoosterOnly: flight time %.3f s, OpenRocket %.3f s (%+.2f %%)", r.flightTime_s,
+              kOpenRocketFlightTime_s, 100 * diff);
+        QVERIFY2(std::abs(diff) <= 0.02, qPrintable(QString::number(100 * diff) + " %"));
     }
 
     void axialThrustAsOpenRocket()

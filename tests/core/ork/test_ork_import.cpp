@@ -608,9 +608,12 @@ void TestOrkImport::deploymentOverridesPerConfiguration()
         "<deploymentconfiguration configid=\"c2\"><deployevent>altitude</deployevent><deployaltitude>150</deployaltitude>"
         "<deploydelay>0</deploydelay></deploymentconfiguration>"
         "<deploymentconfiguration configid=\"c3\"><deployevent>never</deployevent></deploymentconfiguration>"
+        "<deploymentconfiguration configid=\"c4\"><deployevent>launch</deployevent><deploydelay>2.5</deploydelay>"
+        "</deploymentconfiguration>"
         "<diameter>0.5</diameter><linecount>4</linecount><linelength>0.4</linelength>"
         "<linematerial type=\"line\" density=\"0.002\">Line</linematerial></parachute>\n";
-    const TempOrk t(design(chute, simulation("A", "c1") + simulation("B", "c2") + simulation("C", "c3")));
+    const TempOrk t(design(chute, simulation("A", "c1") + simulation("B", "c2") + simulation("C", "c3")
+                               + simulation("D", "c4")));
     Warnings w;
     const OrkFlight flight_a = readOrkFlight(t.path(), "A", &w);
     const Rocket& a = *flight_a.design.rocket;
@@ -628,6 +631,14 @@ void TestOrkImport::deploymentOverridesPerConfiguration()
     QVERIFY(standIn);
     LOFT_COMPARE_REL(standIn->massProperties().mass_kg, M_PI / 4 * 0.25 * 0.05 + 4 * 0.4 * 0.002, 1e-12);
     LOFT_COMPARE_ABS(standIn->absoluteX() + standIn->massProperties().cg_m, 0.1 + 0.05 + 0.025, 1e-12);
+    // "launch" (+ delay): Loft's launch event, without a warning.
+    Warnings wd;
+    const OrkFlight fd = readOrkFlight(t.path(), "D", &wd);
+    const auto& pd = static_cast<const Parachute&>(*named(*fd.design.rocket, "P"));
+    QCOMPARE(pd.deployEvent(), DeployEvent::Launch);
+    LOFT_COMPARE_ABS(pd.deployDelay_s(), 2.5, 1e-12);
+    for (const Warning& x : wd)
+        QVERIFY2(x.message.find("deploy") == std::string::npos, x.text().c_str());
 }
 
 void TestOrkImport::launchConditions()

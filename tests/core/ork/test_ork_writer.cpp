@@ -49,6 +49,7 @@ private slots:
     void writesOnlyElementsOpenRocketUses();
     void unwritablePathIsAnInputError();
     void aftGuideRailIsWrittenAsTheRodTravel();
+    void launchDeploymentRoundTrips();
 };
 
 void TestOrkWriter::roundTripKeepsTheDesign_data()
@@ -173,6 +174,37 @@ void TestOrkWriter::aftGuideRailIsWrittenAsTheRodTravel()
     const OrkFlight b = readOrkFlight(path, "", &w);
     QCOMPARE(b.design.conditions.get(LaunchConditions::RailExit), double(LaunchConditions::RailExitTravel));
     LOFT_COMPARE_ABS(b.design.conditions.get(LaunchConditions::RailLength), 1.0 - (g.length_m - g.aftGuideX_m), 1e-9);
+}
+
+void TestOrkWriter::launchDeploymentRoundTrips()
+{
+    // OpenRocket's BoosterOnly flight of this file opens its two pods' parachutes at "launch" +
+    // 5.35 s (the pods' <deploymentconfiguration>): read as Loft's launch event, with no warning,
+    // and written back as "launch".
+    Warnings w;
+    const OrkFlight a = readOrkFlight((kOr + "/examples/Pods--powered with recovery deployment.ork").toStdString(),
+                                      "BoosterOnly [Turn off Sustainer]", &w);
+    for (const Warning& x : w)
+        QVERIFY2(x.message.find("'launch'") == std::string::npos, x.message.c_str());
+    const auto launched = [](const Rocket& r) {
+        std::vector<RecoveryInfo> out;
+        for (const RecoveryInfo& d : recoveryDevices(r))
+            if (d.event == DeployEvent::Launch)
+                out.push_back(d);
+        return out;
+    };
+    const std::vector<RecoveryInfo> before = launched(*a.design.rocket);
+    QCOMPARE(before.size(), size_t(2));
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/out.ork").toStdString();
+    writeOrkFile(a.design, path, &w, a.libraryMotor);
+    const OrkXmlText t = readOrkContainer(path);
+    QVERIFY(t.xml.find("<deployevent>launch</deployevent>") != std::string::npos);
+    const OrkFlight b = readOrkFlight(path, "", &w);
+    const std::vector<RecoveryInfo> after = launched(*b.design.rocket);
+    QCOMPARE(after.size(), before.size());
+    for (const RecoveryInfo& d : after)
+        LOFT_COMPARE_ABS(d.delay_s, 5.35, 1e-12);
 }
 
 QTEST_APPLESS_MAIN(TestOrkWriter)

@@ -1,5 +1,6 @@
 // Flights whose answers are known in closed form: drag-free ballistics with a constant-thrust
-// motor (Tsiolkovsky with gravity), terminal descent under a parachute, rail exit speed from the
+// motor (Tsiolkovsky with gravity), terminal descent under a parachute (opened at apogee, or at
+// launch + a delay), rail exit speed from the
 // work-energy theorem, and the convergence of apogee as the tolerance tightens.
 #include "NearCompare.h"
 #include "TestRockets.h"
@@ -116,6 +117,35 @@ private slots:
         // and density at the ground as in the formula (g at the ground differs by < 1e-4).
         LOFT_COMPARE_REL(r.groundHitVelocity_mps, vTerminal, 2e-3);
         LOFT_COMPARE_REL(r.deployments[0].descentRate_mps, vTerminal, 2e-3);
+    }
+
+    void launchDeploymentOpensAtItsDelay()
+    {
+        // A parachute set to deploy at launch + 3 s (OpenRocket's "launch" event) opens at
+        // exactly 3 s of flight time, in the coast after the 2 s burn and before apogee, and
+        // the descent then settles at v = sqrt(2 m g / (rho C_D A)).
+        Design d = test::simpleRocket(true, 1.2);
+        d.conditions.props.set(LaunchConditions::RailLength, 2.0);
+        Component& chute = *d.rocket->child(0)->child(1)->child(2);
+        QCOMPARE(chute.type(), ComponentType::Parachute);
+        chute.setProperty(RecoveryDevice::DeployEventP, static_cast<double>(DeployEvent::Launch));
+        chute.setProperty(RecoveryDevice::DeployDelay, 3.0);
+        const Motor motor = test::constantThrustMotor(250, 2.0, 0.15, 0.35);
+        const FlightSetup s = makeFlightSetup(resolveDesign(d, &motor));
+        const FlightResult r = simulateFlight(s);
+        QVERIFY2(r.ok(), r.failureMessage.c_str());
+        QCOMPARE(r.deployments.size(), size_t(1));
+        const FlightEvent* open = findEvent(r, "deployment");
+        QVERIFY(open);
+        LOFT_COMPARE_ABS(open->time_s, 3.0, 1e-9);
+        QVERIFY2(r.timeToApogee_s > 3.0, qPrintable(QString::number(r.timeToApogee_s)));
+        const double m = s.massAt(100).mass_kg;
+        const double rho = s.atmosphere.at(0).density_kgm3;
+        const double vTerminal = std::sqrt(2 * m * 9.80665 / (rho * s.recovery[0].cdArea_m2));
+        qInfo("opened at %.9f s (apogee %.2f s); descent %.4f m/s, closed form %.4f m/s",
+              open->time_s, r.timeToApogee_s, r.deployments[0].descentRate_mps, vTerminal);
+        LOFT_COMPARE_REL(r.deployments[0].descentRate_mps, vTerminal, 0.01);
+        LOFT_COMPARE_REL(r.groundHitVelocity_mps, vTerminal, 0.01);
     }
 
     void descentDriftsAtTheWindSpeed()
