@@ -152,7 +152,7 @@ bool assignStageMotor(const OrkXmlContext& ctx, const OrkMountedMotor& m, const 
         ctx.warn({}, "motor", "ignition at '" + m.ignitionEvent + "' is not supported; Loft lights the motor of stage '"
                                   + stage->name() + "' automatically");
     stage->motor = std::make_shared<const Motor>(motor);
-    stage->motorRef = single.id();
+    stage->motorRef = orkMotorReference(single);
     PropertySet& p = stage->mutableProps();
     p.set(Stage::IgnitionEventP, static_cast<int>(e));
     p.set(Stage::IgnitionDelayP, std::clamp(m.ignitionDelay_s, 0.0, 1000.0));
@@ -172,7 +172,7 @@ bool assignBoosterMotor(const OrkMountedMotor& m, const Motor& motor, BoosterSet
         || (m.ignitionEvent != "automatic" && m.ignitionEvent != "launch") || m.ignitionDelay_s != 0)
         return false;
     set.motor = std::make_shared<const Motor>(motor);
-    set.motorRef = motor.id();
+    set.motorRef = orkMotorReference(motor);
     PropertySet& p = set.mutableProps();
     p.set(BoosterSet::MotorPluggedP, m.ref.delay_s ? 0.0 : 1.0);
     p.set(BoosterSet::MotorDelayP, m.ref.delay_s ? std::clamp(*m.ref.delay_s, 0.0, 100.0) : 0.0);
@@ -200,7 +200,7 @@ bool assignPodMotor(const OrkMountedMotor& m, const Motor& motor, PodSet& set)
     if (set.hasMotor() || m.ignitionDelay_s != 0)
         return false;
     set.motor = std::make_shared<const Motor>(motor);
-    set.motorRef = motor.id();
+    set.motorRef = orkMotorReference(motor);
     m.mount->mutableProps().set("motor_mount", 1);
     return true;
 }
@@ -322,7 +322,7 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
     if (ownCluster)
         f.burnCount = used.front()->clusterCount;
     primary.mount->mutableProps().set("motor_mount", 1);
-    f.design.motorRef = sorted.front().motor->id();
+    f.design.motorRef = orkMotorReference(*sorted.front().motor);
     // Ejection charge: the first motor (in lighting order) that has one; all plugged: none.
     bool plugged = true;
     for (std::size_t i : order)

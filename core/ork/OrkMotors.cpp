@@ -1,5 +1,7 @@
 #include "ork/OrkMotors.h"
 
+#include "motor/MotorLibrary.h"
+
 #include "ork/OrkXmlContext.h"
 
 #include <algorithm>
@@ -184,6 +186,16 @@ Motor combineBurns(const std::vector<OrkBurn>& burns)
     }
     out.finalize();
     return out;
+}
+
+std::string orkMotorReference(const Motor& m)
+{
+    const MotorLibrary& lib = MotorLibrary::bundled();
+    const std::string ref = lib.referenceOf(m);
+    for (const Motor* c : lib.findReference(ref))
+        if (c->digest == m.digest)
+            return ref;
+    return m.id();
 }
 
 } // namespace loft

@@ -46,8 +46,15 @@ OrkMotorMatch matchOrkMotor(const OrkMotorRef& ref, const MotorLibrary& library)
 // An ejection delay as OpenRocket's texts show it: "3" for 3.0, "6.5"; `plugged` for none (no
 // charge: "none" in a file, "P" in a configuration's name).
 std::string orkDelayText(const std::optional<double>& delay_s, const std::string& plugged);
+
 // The same for the text of a <delay> element ("none", "3.0"); text that is not a number is kept.
 std::string orkDelayText(const std::string& delayElement, const std::string& plugged);
+
+// The reference a design stores for `m`, a curve the import matched by OpenRocket's digest: the
+// library's exact reference ("id@source" where the designation has several curves,
+// MotorLibrary::referenceOf) when `m` is the bundled library's, so that a .loft written from the
+// import flies that curve again; else the plain id.
+std::string orkMotorReference(const Motor& m);
 
 // One motor (or cluster of identical motors) of a configuration.
 struct OrkBurn {

@@ -328,11 +328,12 @@ void TestOrkConfigurations::orkToLoftRoundTrip()
     for (std::size_t i = 0; i < d.simulations.size(); ++i) {
         QCOMPARE(back.simulations[i].configuration, d.simulations[i].configuration);
         // Each simulation flies as the imported design's: the .loft's 15 digits change the last
-        // bits of the set-up only (test_set_motor_roundtrip measures how much staged flights
-        // amplify them), so the bound is 1e-6, not the 1e-9 of the in-memory comparisons.
+        // bits of the set-up only, and this staged flight amplifies a last-bit change to about
+        // 1e-5 (test_set_motor_roundtrip: its dry mass times 1 + 1e-14 moves its apogee 1.8e-5;
+        // measured here 6.2e-6), so the bound is 1e-4, not the 1e-9 of the in-memory comparisons.
         QString why;
         const int n = static_cast<int>(i);
-        QVERIFY2(sameFlight(fly(simulationDesign(back, n), nullptr), fly(simulationDesign(d, n), nullptr), 1e-6, &why),
+        QVERIFY2(sameFlight(fly(simulationDesign(back, n), nullptr), fly(simulationDesign(d, n), nullptr), 1e-4, &why),
                  qPrintable(why));
     }
 }

@@ -279,7 +279,9 @@ void TestOrkImport::simpleModelRocketEqualsItsXml()
     LOFT_COMPARE_ABS(f.design.conditions.get(LaunchConditions::Turbulence), 0.1, 1e-12);
     LOFT_COMPARE_ABS(f.design.conditions.get(LaunchConditions::Latitude), 45 * M_PI / 180, 1e-12);
     QVERIFY(f.fullyModelled());
-    QCOMPARE(QString::fromStdString(f.design.motorRef), QString("Estes:A8"));
+    // The library holds more than one Estes A8 curve: the reference names the one OpenRocket's
+    // digest names (its source and digest prefix), so that a .loft flies it again.
+    QCOMPARE(QString::fromStdString(f.design.motorRef), QString("Estes:A8@thrustcurve-library.eng 22aec012"));
 }
 
 void TestOrkImport::everyFileOpensAndListsWhatIsNotModelled_data()
@@ -460,7 +462,7 @@ void TestOrkImport::simulationSelection()
     }
     // readOrkFile is the design of the same flight.
     const Design d = readOrkFile(path, &w, "2");
-    QCOMPARE(QString::fromStdString(d.motorRef), QString("Estes:B4"));
+    QCOMPARE(QString::fromStdString(d.motorRef), QString("Estes:B4@thrustcurve-library.eng c15b9b96"));  // the digest's curve
 }
 
 void TestOrkImport::axialPositionMethods()
