@@ -1,5 +1,7 @@
 #include "DesignDocument.h"
 
+#include "model/MotorConfigurations.h"
+
 #include "files/DesignFiles.h"
 #include "files/DesignPaths.h"
 #include "model/FinSet.h"
@@ -169,7 +171,12 @@ std::unique_ptr<Component> DesignDocument::takeComponent(const ComponentPath& pa
 
 void DesignDocument::renameComponent(const ComponentPath& path, const std::string& name)
 {
-    if (Component* c = component(path))
+    Component* c = component(path);
+    if (!c)
+        return;
+    if (c->type() == ComponentType::Stage)  // the configurations name the stages they switch off
+        renameStage(*design_, static_cast<Stage&>(*c), name);
+    else
         c->setName(name);
 }
 

@@ -159,6 +159,13 @@ bool renameConfiguration(Design& d, const std::string& from, const std::string& 
     return true;
 }
 
+void renameStage(Design& d, Stage& s, const std::string& name)
+{
+    for (MotorConfiguration& c : d.configurations)
+        std::replace(c.inactiveStages.begin(), c.inactiveStages.end(), s.name(), name);
+    s.setName(name);
+}
+
 bool removeConfiguration(Design& d, const std::string& name)
 {
     auto it = std::find_if(d.configurations.begin(), d.configurations.end(),

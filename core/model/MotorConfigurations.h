@@ -38,6 +38,9 @@ MountMotor carriedMotor(const PodSet& s, const std::string& name);
 // is empty or already taken.
 bool renameConfiguration(Design& d, const std::string& from, const std::string& to);
 
+// Renames stage `s` of `d` to `name`, and in every configuration that switches it off (by name).
+void renameStage(Design& d, Stage& s, const std::string& name);
+
 // Removes configuration `name` and every mount's entry for it; simulations that flew it fly the
 // design as built. Returns false if there is none of that name.
 bool removeConfiguration(Design& d, const std::string& name);

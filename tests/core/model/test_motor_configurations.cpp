@@ -166,6 +166,16 @@ private slots:
         QVERIFY(setNamed(d, "Strap-ons")->configurationMotors.empty());
     }
 
+    void renamingAStageKeepsItSwitchedOff()
+    {
+        Design d = threeStages();
+        d.configurations.push_back({"Upper two", {"Booster"}});
+        renameStage(d, const_cast<Stage&>(stageNamed(d, "Booster")), "First stage");
+        QCOMPARE(d.configurations[0].inactiveStages, std::vector<std::string>{"First stage"});
+        d.configuration = "Upper two";
+        QCOMPARE(configuredDesign(d).rocket->children().size(), size_t(2));
+    }
+
     void simulationsCarryTheirConfiguration()
     {
         Design d = threeStages();

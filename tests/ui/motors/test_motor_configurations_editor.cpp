@@ -13,6 +13,7 @@
 //    as test_live_stability places it); a sustainer motor swapped in a configuration against the
 //    hand sum: the as-built mass - J350W's launch mass + I600R's.
 #include "DesignDocument.h"
+#include "commands/RenameComponentCommand.h"
 #include "MainWindow.h"
 #include "UiTestSupport.h"
 #include "aero/Stability.h"
@@ -207,6 +208,21 @@ private slots:
         QVERIFY(entriesOf(doc, 0).empty());
         doc.undoStack()->undo();
         QVERIFY(entriesOf(doc, 0).at("Sustainer only").empty());
+    }
+
+    void renamingAStageKeepsItSwitchedOff()
+    {
+        DesignDocument doc;
+        openTwoStage(doc);
+        MotorConfigurationsDialog dialog(&doc);
+        QVERIFY(dialog.addConfiguration("Sustainer only"));
+        QVERIFY(dialog.setFlies(dialog.rowOf({1}), false));
+        // The tree's rename, one undo step, reaches the configurations that switch it off.
+        doc.undoStack()->push(new RenameComponentCommand(&doc, {1}, "First stage"));
+        QCOMPARE(doc.rocket().child(1)->name(), std::string("First stage"));
+        QCOMPARE(doc.design().configurations.front().inactiveStages, std::vector<std::string>{"First stage"});
+        doc.undoStack()->undo();
+        QCOMPARE(doc.design().configurations.front().inactiveStages, std::vector<std::string>{"Booster"});
     }
 
     void simulationsFlyTheirConfiguration()
