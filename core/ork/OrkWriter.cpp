@@ -57,6 +57,43 @@ pugi::xml_node number(pugi::xml_node parent, const char* name, double value)
     return text(parent, name, num(value));
 }
 
+// How many copies of `c` OpenRocket makes from the clustered inner tubes around it: the product
+// of the cluster counts of c's inner-tube ancestors (not c's own). OpenRocket's MassCalculation
+// (calculateStructure) computes a clustered tube's children once per tube, so an override on a
+// part inside a cluster is one copy's mass; Loft's model does not multiply them (InnerParts.h).
+int clusterCopiesAround(const Component& c)
+{
+    int n = 1;
+    for (const Component* p = c.parent(); p; p = p->parent())
+        if (p->type() == ComponentType::InnerTube)
+            n *= std::max(1, static_cast<int>(p->prop(InnerTube::ClusterCount)));
+    return n;
+}
+
+// The <overridemass> that makes OpenRocket weigh the part as Loft does, or nothing. A part no
+// cluster touches: its own override, if any, as it is. In a cluster, Loft's mass of a part (its
+// override, else its computed mass) is all of what it stands for: an import makes a clustered
+// tube one tube of N times the mass, and the parts inside it likewise (OrkComponentReaders.cpp,
+// OrkTreePasses.cpp applyMassOverrides). OpenRocket's meaning (RingComponent.getComponentMass and MassCalculation): a
+// clustered tube's own mass, and an override on it, is for the set of N tubes; a part inside
+// weighs, and its override counts, once per tube. So the tube's override is Loft's mass as it
+// is, and a part inside N tubes gets Loft's mass / N. A tube clustered in Loft with no override
+// gets its computed mass as the set's, so OpenRocket does not multiply it; an override of a
+// part and its subcomponents is divided the same way (OpenRocket covers one copy's subtree).
+std::optional<double> orkMassOverride(const Component& c)
+{
+    const int around = clusterCopiesAround(c);
+    const bool clusteredTube = c.type() == ComponentType::InnerTube && c.prop(InnerTube::ClusterCount) > 1;
+    if (c.prop(Component::OverrideMass) != 0.0)
+        return c.prop(Component::MassOverride) / around;
+    if (around == 1 && !clusteredTube)
+        return std::nullopt;
+    const double computed = c.computedMass().mass_kg;
+    if (!(computed > 0))
+        return std::nullopt;
+    return computed / around;
+}
+
 const char* methodName(int m)
 {
     static const char* const names[] = {"after", "top", "middle", "bottom", "absolute"};
@@ -107,9 +144,11 @@ void Writer::common(pugi::xml_node e, const Component& c, bool positioned)
         p.append_attribute("type") = m;
     }
     auto flag = [&](int i) { return c.prop(i) != 0.0 ? "true" : "false"; };
-    if (c.prop(Component::OverrideMass) != 0.0) {
-        number(e, "overridemass", c.prop(Component::MassOverride));
-        text(e, "overridesubcomponentsmass", flag(Component::OverrideSubcomponentsMass));
+    if (const std::optional<double> mass = orkMassOverride(c)) {
+        number(e, "overridemass", *mass);
+        // A cluster's part without an override of its own: its mass only.
+        const bool own = c.prop(Component::OverrideMass) != 0.0;
+        text(e, "overridesubcomponentsmass", own ? flag(Component::OverrideSubcomponentsMass) : "false");
     }
     if (c.prop(Component::OverrideCg) != 0.0) {
         number(e, "overridecg", c.prop(Component::CgOverride));

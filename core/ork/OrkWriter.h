@@ -6,7 +6,10 @@
 //
 // Written: the rocket tree (every Loft component has an OpenRocket counterpart), materials by
 // name and density, finishes, mass, CG and C_D overrides with their "subcomponents" flags (a
-// stage's override covers its parts, as in Loft), each stage's separation rule, the motor
+// stage's override covers its parts, as in Loft; in a cluster of N inner tubes, where OpenRocket
+// weighs a clustered tube's override as the set's and each part inside once per tube, the tube
+// gets Loft's mass and each part inside Loft's mass / N, so OpenRocket weighs what Loft does:
+// OrkWriter.cpp, orkMassOverride), each stage's separation rule, the motor
 // configurations (OrkConfigurationPlan.h: one per Loft configuration and simulation motor, named
 // as the configuration, its switched-off stages inactive; every mount's motor in each, with its
 // delay and ignition; manufacturer, designation and OpenRocket digest when the curve has one) and

@@ -376,10 +376,6 @@ void TestOrkConfigurations::exportKeepsConfigurationsAndFlights()
         const SimulationCase& c = d.simulations[i];
         if (c.motor && c.motor->digest.empty())
             QEXPECT_FAIL("", "the simulation's motor is a fold of several motors, written as one", Continue);
-        // Not of configurations: the 4-tube cluster mount's mass override comes back four times
-        // (0.00192 kg written, 0.00769 kg read), an export limit of cluster tubes found here.
-        else if (QFileInfo(file).fileName() == "Clustered motors.ork")
-            QEXPECT_FAIL("", "a cluster tube's mass override is read back once per tube", Continue);
         QVERIFY2(sameFlight(b, a, 1e-9, &why), qPrintable(QString("#%1: ").arg(i + 1) + why));
     }
 }
