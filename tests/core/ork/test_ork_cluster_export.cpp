@@ -10,11 +10,16 @@
 // applyMassOverrides) and is validated against OpenRocket's stored flight of Clustered motors.ork
 // (docs/validation.md); Loft's model holds every part's mass as the whole of what it stands for
 // (InnerParts.h), so the writer must write a part inside N tubes as Loft's mass / N.
+// And the cluster itself against OpenRocket's stored flight: four motors' thrust and mass.
+// (Hand calculations of N motors' thrust, mass and inertia: tests/core/sim/test_cluster_motors.cpp,
+// tests/core/files/test_ork_clusters.cpp; the liftoff mass against OpenRocket's: docs/validation.md.)
 #include "NearCompare.h"
 #include "TestRockets.h"
 #include "model/Assembly.h"
 #include "ork/OrkFile.h"
 #include "ork/OrkWriter.h"
+#include "sim/FlightSetup.h"
+#include "sim/ResolvedDesign.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -72,6 +77,7 @@ class TestOrkClusterExport : public QObject {
 private slots:
     void clusteredMotorsWritesOpenRocketsMeaning();
     void loftClusterWeighsTheSameInOpenRocket();
+    void clusterThrustAndMotorMassAsOpenRocketStored();
 };
 
 void TestOrkClusterExport::clusteredMotorsWritesOpenRocketsMeaning()
@@ -156,6 +162,45 @@ void TestOrkClusterExport::loftClusterWeighsTheSameInOpenRocket()
     LOFT_COMPARE_REL(ringBack->massProperties().mass_kg, 0.006, 1e-12);
     LOFT_COMPARE_REL(dryMass(*back.rocket).mass_kg, dryMass(*d.rocket).mass_kg, 1e-12);
     LOFT_COMPARE_REL(dryMass(*back.rocket).cg_m, dryMass(*d.rocket).cg_m, 1e-12);
+}
+
+void TestOrkClusterExport::clusterThrustAndMotorMassAsOpenRocketStored()
+{
+    // Clustered motors.ork, Simulation 1 (four Estes A8-3 in the 4-ring): the thrust and motor
+    // mass OpenRocket stored at each of its time points up to burnout, against Loft's cluster
+    // (four copies of the A8 curve OpenRocket's digest names, sim/FlightSetup.h).
+    const std::string path = std::string(LOFT_SHARED_DIR) + "/openrocket/examples/Clustered motors.ork";
+    const OrkFlight f = readOrkFlight(path, "1", nullptr);
+    const FlightSetup s = makeFlightSetup(resolveDesign(f.design, f.motor ? &*f.motor : nullptr));
+    QCOMPARE(s.motors.size(), std::size_t(1));
+    QCOMPARE(s.motors.front().copies(), 4);
+    const OrkSeries& or_ = f.stored.series;
+    QVERIFY(or_.column("Thrust") >= 0 && or_.column("Motor mass") >= 0);
+    // OpenRocket stores 4 significant digits, the motor mass to the gram.
+    LOFT_COMPARE_ABS(s.loadedMotorMass().mass_kg, or_.at(0, "Motor mass"), 5e-4);
+    // Its times are printed to the millisecond and its thrusts to 4 significant digits: the
+    // stored thrust must lie within Loft's thrust over t +- 0.5 ms, widened by half a unit of
+    // its last digit.
+    int points = 0, outside = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < or_.rows.size(); ++i) {
+        const double t = or_.at(i, "Time");
+        if (t > s.motors.front().motor.burnTime_s())
+            break;
+        const double stored = or_.at(i, "Thrust");
+        double lo = s.thrust(t), hi = lo;
+        for (double dt = -5e-4; dt <= 5e-4; dt += 1e-4) {
+            lo = std::min(lo, s.thrust(std::max(0.0, t + dt)));
+            hi = std::max(hi, s.thrust(std::max(0.0, t + dt)));
+        }
+        const double digit = stored > 0 ? 0.5 * std::pow(10.0, std::floor(std::log10(stored)) - 3) : 5e-4;
+        outside += stored < lo - digit || stored > hi + digit;
+        worst = std::max(worst, std::abs(s.thrust(t) - stored));
+        ++points;
+    }
+    qInfo("%d stored points to burnout, %d outside; largest difference at the stored time %.3g N", points, outside, worst);
+    QCOMPARE(outside, 0);
+    QVERIFY(points > 20);
 }
 
 QTEST_APPLESS_MAIN(TestOrkClusterExport)
