@@ -162,6 +162,19 @@ void TestOrkClusterExport::loftClusterWeighsTheSameInOpenRocket()
     LOFT_COMPARE_REL(ringBack->massProperties().mass_kg, 0.006, 1e-12);
     LOFT_COMPARE_REL(dryMass(*back.rocket).mass_kg, dryMass(*d.rocket).mass_kg, 1e-12);
     LOFT_COMPARE_REL(dryMass(*back.rocket).cg_m, dryMass(*d.rocket).cg_m, 1e-12);
+
+    // The tube's override covering its subcomponents (0.1 kg for the tube and the ring): in
+    // both programs the whole cluster's, written as it is.
+    mmt.setProperty(Component::OverrideMass, 1);
+    mmt.setProperty(Component::MassOverride, 0.1);
+    mmt.setProperty(Component::OverrideSubcomponentsMass, 1);
+    pugi::xml_document whole;
+    const Design wholeBack = roundTrip(d, &whole);
+    const pugi::xml_node w = element(whole, "innertube", "Cluster");
+    LOFT_COMPARE_REL(w.child("overridemass").text().as_double(), 0.1, 1e-12);
+    QCOMPARE(QString(w.child_value("overridesubcomponentsmass")), QString("true"));
+    LOFT_COMPARE_REL(massWithContents(mmt).mass_kg, 0.1, 1e-12);
+    LOFT_COMPARE_REL(dryMass(*wholeBack.rocket).mass_kg, dryMass(*d.rocket).mass_kg, 1e-12);
 }
 
 void TestOrkClusterExport::clusterThrustAndMotorMassAsOpenRocketStored()
