@@ -74,12 +74,13 @@ int clusterCopiesAround(const Component& c)
 // cluster touches: its own override, if any, as it is. In a cluster, Loft's mass of a part (its
 // override, else its computed mass) is all of what it stands for: an import makes a clustered
 // tube one tube of N times the mass, and the parts inside it likewise (OrkComponentReaders.cpp,
-// OrkTreePasses.cpp applyMassOverrides). OpenRocket's meaning (RingComponent.getComponentMass and MassCalculation): a
-// clustered tube's own mass, and an override on it, is for the set of N tubes; a part inside
-// weighs, and its override counts, once per tube. So the tube's override is Loft's mass as it
-// is, and a part inside N tubes gets Loft's mass / N. A tube clustered in Loft with no override
-// gets its computed mass as the set's, so OpenRocket does not multiply it; an override of a
-// part and its subcomponents is divided the same way (OpenRocket covers one copy's subtree).
+// OrkTreePasses.cpp applyMassOverrides). OpenRocket's meaning (RingComponent.getComponentMass,
+// MassCalculation): a clustered tube's own mass, and an override on it, is for the set of N
+// tubes; a part inside weighs, and its override counts, once per tube. So the tube's override is
+// Loft's mass as it is, and a part inside N tubes gets Loft's mass / N. A tube clustered in Loft
+// with no override gets its computed mass as the set's, so OpenRocket does not multiply it; an
+// override of a part and its subcomponents is divided the same way (OpenRocket covers one
+// copy's subtree).
 std::optional<double> orkMassOverride(const Component& c)
 {
     const int around = clusterCopiesAround(c);
