@@ -2,6 +2,7 @@
 
 #include "widgets/UnitSystem.h"
 #include "model/FinSet.h"
+#include "model/MotorConfigurations.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -171,11 +172,13 @@ void drawInternals(QPainter& p, const Frame& f, const DesignAnalysis& a)
     }
 }
 
-void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis& a)
+// `offset`: where the shown configuration's rocket begins (RocketProfileView::shownRocketOffset_m).
+void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis& a, double offset)
 {
     if (!a.hasMotor || a.motorLength_m <= 0)
         return;
-    const QRectF r(f.at(a.motorForeX_m, a.motorRadius_m), f.at(a.motorForeX_m + a.motorLength_m, -a.motorRadius_m));
+    const double x = offset + a.motorForeX_m;
+    const QRectF r(f.at(x, a.motorRadius_m), f.at(x + a.motorLength_m, -a.motorRadius_m));
     p.setPen(QPen(QColor(60, 60, 60), 1.0));
     p.setBrush(QColor(110, 110, 110, 170));
     p.drawRect(r);
@@ -189,10 +192,10 @@ void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis& a)
 }
 
 // CG: the usual quartered circle; CP: a circle with a dot (OpenRocket's markers).
-void drawMarkers(QPainter& p, const Frame& f, const DesignAnalysis& a)
+void drawMarkers(QPainter& p, const Frame& f, const DesignAnalysis& a, double offset)
 {
     const double rad = 9;
-    const QPointF cg = f.at(a.stability.cg_m, 0);
+    const QPointF cg = f.at(offset + a.stability.cg_m, 0);
     p.setPen(QPen(QColor(20, 60, 160), 1.6));
     p.setBrush(Qt::white);
     p.drawEllipse(cg, rad, rad);
@@ -201,12 +204,73 @@ void drawMarkers(QPainter& p, const Frame& f, const DesignAnalysis& a)
     p.drawPie(box, 0, 90 * 16);
     p.drawPie(box, 180 * 16, 90 * 16);
 
-    const QPointF cp = f.at(a.stability.cp_m, 0);
+    const QPointF cp = f.at(offset + a.stability.cp_m, 0);
     p.setPen(QPen(QColor(200, 30, 30), 1.6));
     p.setBrush(Qt::white);
     p.drawEllipse(cp, rad, rad);
     p.setBrush(QColor(200, 30, 30));
     p.drawEllipse(cp, 3.5, 3.5);
+}
+
+// From aft, the screen direction of roll angle phi: measured from the top, as the fins' roll
+// angles and the rail guides on top are.
+QPointF fromTop(double phi)
+{
+    return {std::sin(phi), -std::cos(phi)};
+}
+
+// Seen from aft: a body's largest section, and its aft end's when smaller, centred at c; pale
+// and dashed when its stage is switched off.
+void drawAftBody(QPainter& p, QPointF c, double s, double radius, double aftRadius, bool off = false)
+{
+    p.setPen(off ? QPen(QColor(150, 155, 165), 1.0, Qt::DashLine) : QPen(QColor(40, 50, 70), 1.4));
+    p.setBrush(off ? QColor(240, 241, 244) : QColor(226, 233, 243));
+    p.drawEllipse(c, radius * s, radius * s);
+    p.setBrush(Qt::NoBrush);
+    if (aftRadius > 0 && aftRadius < radius)
+        p.drawEllipse(c, aftRadius * s, aftRadius * s);
+}
+
+// Tube fins seen from aft: rings at their axes (as in the side view), turned by `roll`.
+void drawAftTubeFins(QPainter& p, QPointF c, double s, const std::vector<TubeFinGeometry>& sets, double roll)
+{
+    p.setPen(QPen(QColor(40, 50, 70), 1.4));
+    p.setBrush(Qt::NoBrush);
+    for (const auto& t : sets)
+        for (int k = 0; k < std::max(1, t.count); ++k) {
+            const double phi = roll + t.angle_rad + 2 * M_PI * k / std::max(1, t.count);
+            p.drawEllipse(c + fromTop(phi) * (t.axisDistance_m() * s), t.outerRadius_m * s, t.outerRadius_m * s);
+        }
+}
+
+// Fins seen from aft about the body axis at c: fin k of a set at roll angle
+// roll + rotation_rad + 2 pi k / n from the top. A fin is its thickness wide, plus the sideways
+// run of its root chord when canted. A set in a stage the shown configuration switches off
+// (switchedOff of its leading edge) is drawn pale and dashed, as in the side view.
+template <class SwitchedOff>
+void drawAftFins(QPainter& p, QPointF c, double s, const std::vector<FinGeometry>& fins, double roll,
+                 const SwitchedOff& switchedOff)
+{
+    for (const auto& fin : fins) {
+        const bool off = switchedOff(fin.xRootLeadingEdge_m);
+        p.setPen(off ? QPen(QColor(150, 155, 165), 1.0, Qt::DashLine) : QPen(QColor(40, 50, 70), 1.4));
+        p.setBrush(off ? QColor(232, 234, 238) : QColor(150, 170, 190));
+        const int n = std::max(1, fin.count);
+        double chord = 0;
+        for (const auto& pt : fin.planform.points)
+            chord = std::max(chord, pt.first);
+        const double width = fin.thickness_m + chord * std::abs(std::sin(fin.cant_rad));
+        const double rotation = std::isfinite(fin.rotation_rad) ? fin.rotation_rad : 0.0;
+        for (int k = 0; k < n; ++k) {
+            const QPointF u = fromTop(roll + rotation + 2 * M_PI * k / n);  // radial, screen coordinates
+            const QPointF t(-u.y(), u.x());
+            const double r0 = fin.bodyRadius_m * s, r1 = (fin.bodyRadius_m + fin.planform.span_m) * s;
+            const double w = std::max(1.5, width * s) / 2;
+            QPolygonF poly;
+            poly << c + u * r0 - t * w << c + u * r0 + t * w << c + u * r1 + t * w << c + u * r1 - t * w;
+            p.drawPolygon(poly);
+        }
+    }
 }
 
 void drawDimensions(QPainter& p, const Frame& f, const RocketGeometry& g, double bottomY)
@@ -263,9 +327,11 @@ void RocketProfileView::render(QPainter& p, const QRectF& area) const
     drawBody(p, f, g.body);
     drawGuides(p, f, g);
     drawInternals(p, f, a);
-    drawMotor(p, f, a);
+    const double offset = shownRocketOffset_m();
+    drawMotor(p, f, a, offset);
+    drawSwitchedOffStages(p, lay, g);
     if (a.valid)
-        drawMarkers(p, f, a);
+        drawMarkers(p, f, a, offset);
     drawDimensions(p, f, g, f.origin.y() + lay.extent * f.scale + 12);
     drawAftView(p, lay, g);
     if (selected_) {
@@ -289,6 +355,8 @@ void RocketProfileView::render(QPainter& p, const QRectF& area) const
                    .arg(a.mach, 0, 'f', 2);
     else
         head = a.error;
+    if (const std::string config = analysis_->shownConfiguration(); !config.empty())
+        head += tr("   (configuration \u201c%1\u201d)").arg(QString::fromStdString(config));
     p.drawText(QRectF(area.left() + 8, area.top() + 6, area.width() - 16, 20), Qt::AlignLeft, head);
     p.restore();
 }
@@ -318,48 +386,126 @@ bool RocketProfileView::layoutFor(const DesignAnalysis& a, const QRectF& area, L
     return true;
 }
 
+std::vector<ComponentPath> RocketProfileView::switchedOffStages() const
+{
+    std::vector<ComponentPath> out;
+    const Design& d = analysis_->document()->design();
+    const MotorConfiguration* config = findConfiguration(d, analysis_->shownConfiguration());
+    if (!config)
+        return out;
+    for (const auto& c : d.rocket->children())
+        if (c->type() == ComponentType::Stage && !config->isStageActive(c->name()))
+            out.push_back(pathOf(*c));
+    return out;
+}
+
+std::vector<std::pair<double, double>> RocketProfileView::switchedOffRanges() const
+{
+    std::vector<std::pair<double, double>> out;
+    for (const ComponentPath& path : switchedOffStages())
+        if (const Component* stage = analysis_->document()->component(path))
+            out.emplace_back(stage->absoluteX(), stage->absoluteX() + stage->length());
+    return out;
+}
+
+bool RocketProfileView::inStageSwitchedOff(double x_m) const
+{
+    for (const auto& [x0, x1] : switchedOffRanges())
+        if (x_m >= x0 && x_m < x1)
+            return true;
+    return false;
+}
+
+double RocketProfileView::shownRocketOffset_m() const
+{
+    // configuredDesign removes the switched-off stages and the rest stack from the nose again:
+    // the first that flies begins at 0 in its rocket.
+    const std::vector<ComponentPath> off = switchedOffStages();
+    for (const auto& c : analysis_->document()->rocket().children())
+        if (c->type() == ComponentType::Stage && std::find(off.begin(), off.end(), pathOf(*c)) == off.end())
+            return c->absoluteX();
+    return 0;
+}
+
+// A switched-off stage: everything drawn over its length washed towards the paper, and its body
+// outlined dashed, with a note of why.
+void RocketProfileView::drawSwitchedOffStages(QPainter& p, const Layout& lay, const RocketGeometry& g) const
+{
+    const Frame& f = lay.side;
+    const double h = lay.extent * 1.05;
+    p.save();
+    for (const auto& [x0, x1] : switchedOffRanges()) {
+        const QRectF band = QRectF(f.at(x0, h), f.at(x1, -h)).normalized();
+        p.fillRect(band, QColor(252, 252, 253, 190));
+        std::vector<BodySegment> body;
+        for (const auto& seg : g.body)
+            if (seg.x0_m >= x0 - 1e-9 && seg.x0_m < x1 - 1e-9)
+                body.push_back(seg);
+        p.setPen(QPen(QColor(120, 125, 135), 1.2, Qt::DashLine));
+        p.setBrush(Qt::NoBrush);
+        QPolygonF top, bottom;
+        for (const auto& seg : body) {
+            const int n = seg.isCylinder() ? 1 : 24;
+            for (int i = 0; i <= n; ++i) {
+                const double xl = seg.length_m * i / n;
+                top << f.at(seg.x0_m + xl, seg.radiusAt(xl));
+                bottom << f.at(seg.x0_m + xl, -seg.radiusAt(xl));
+            }
+        }
+        for (int i = bottom.size() - 1; i >= 0; --i)
+            top << bottom[i];
+        if (!top.isEmpty())
+            p.drawPolygon(top);
+        p.setPen(QColor(110, 110, 110));
+        p.drawText(QRectF(band.left(), band.top() - 2, band.width(), 14), Qt::AlignHCenter | Qt::AlignTop,
+                   tr("not flown"));
+    }
+    p.restore();
+}
+
+std::vector<RocketProfileView::AftInstance> RocketProfileView::aftInstances(const Layout& lay) const
+{
+    std::vector<AftInstance> out;
+    const RocketGeometry& g = analysis_->current().geometry;
+    for (size_t k = 0; k < g.pods.size(); ++k) {
+        const PodGeometry& pod = g.pods[k];
+        double radius = 0;
+        for (const auto& seg : pod.body)
+            radius = std::max({radius, seg.foreRadius_m, seg.aftRadius_m});
+        for (int i = 0; i < std::max(1, pod.instances); ++i) {
+            const double phi = pod.instanceAngle_rad(i);
+            out.push_back({static_cast<int>(k), i, phi,
+                           lay.aftCentre + fromTop(phi) * (pod.radialDistance_m * lay.aftScale), radius * lay.aftScale});
+        }
+    }
+    return out;
+}
+
 void RocketProfileView::drawAftView(QPainter& p, const Layout& lay, const RocketGeometry& g) const
 {
     const QPointF c = lay.aftCentre;
     const double s = lay.aftScale;
+    const auto off = [this](double x) { return inStageSwitchedOff(x); };
     p.save();
     p.setPen(QColor(110, 110, 110));
     p.drawText(QRectF(c.x() - 60, c.y() - lay.extent * s * 1.15 - 18, 120, 16), Qt::AlignCenter, tr("From aft"));
     // The body: its largest section, and the aft end's.
-    p.setPen(QPen(QColor(40, 50, 70), 1.4));
-    p.setBrush(QColor(226, 233, 243));
-    p.drawEllipse(c, g.referenceRadius_m * s, g.referenceRadius_m * s);
-    p.setBrush(Qt::NoBrush);
-    if (g.aftRadius_m > 0 && g.aftRadius_m < g.referenceRadius_m)
-        p.drawEllipse(c, g.aftRadius_m * s, g.aftRadius_m * s);
-    // Tube fins: rings at their axes (as in the side view).
-    for (const auto& t : g.tubeFins)
-        for (int k = 0; k < std::max(1, t.count); ++k) {
-            const double phi = t.angle_rad + 2 * M_PI * k / std::max(1, t.count);
-            const QPointF a = c + QPointF(std::sin(phi), -std::cos(phi)) * (t.axisDistance_m() * s);
-            p.drawEllipse(a, t.outerRadius_m * s, t.outerRadius_m * s);
-        }
-    // Fins: fin k of a set at roll angle 2 pi k / n from the top (as in the side view). Seen
-    // from aft a fin is its thickness wide, plus the sideways run of its root chord when canted.
-    p.setBrush(QColor(150, 170, 190));
-    for (const auto& fin : g.fins) {
-        const int n = std::max(1, fin.count);
-        double chord = 0;
-        for (const auto& pt : fin.planform.points)
-            chord = std::max(chord, pt.first);
-        const double width = fin.thickness_m + chord * std::abs(std::sin(fin.cant_rad));
-        for (int k = 0; k < n; ++k) {
-            const double phi = 2 * M_PI * k / n;
-            const QPointF u(std::sin(phi), -std::cos(phi));  // radial, screen coordinates
-            const QPointF t(-u.y(), u.x());
-            const double r0 = fin.bodyRadius_m * s, r1 = (fin.bodyRadius_m + fin.planform.span_m) * s;
-            const double w = std::max(1.5, width * s) / 2;
-            QPolygonF poly;
-            poly << c + u * r0 - t * w << c + u * r0 + t * w << c + u * r1 + t * w << c + u * r1 - t * w;
-            p.drawPolygon(poly);
-        }
+    drawAftBody(p, c, s, g.referenceRadius_m, g.aftRadius_m);
+    drawAftTubeFins(p, c, s, g.tubeFins, 0.0);
+    drawAftFins(p, c, s, g.fins, 0.0, off);
+    // Each pod or booster instance at its radius and angle, with its own tube fins and fins
+    // turned with it (as the aerodynamics counts them: AeroBuildUp, "a pod instance turns its
+    // fins with it").
+    for (const AftInstance& in : aftInstances(lay)) {
+        const PodGeometry& pod = g.pods[static_cast<size_t>(in.pod)];
+        const double aftR = pod.body.empty() ? 0 : pod.body.back().aftRadius_m;
+        if (!pod.body.empty())
+            drawAftBody(p, in.centre, s, in.radius_px / s, aftR, off(pod.body.front().x0_m));
+        drawAftTubeFins(p, in.centre, s, pod.tubeFins, in.angle_rad);
+        drawAftFins(p, in.centre, s, pod.fins, in.angle_rad, off);
     }
     // Rail guides on top, as drawn in the side view.
+    p.setPen(QPen(QColor(40, 50, 70), 1.4));
     p.setBrush(QColor(160, 160, 160));
     const double h = std::max(0.004, 0.12 * g.referenceRadius_m) * s;
     for (const auto& pr : g.protuberances) {

@@ -3,7 +3,12 @@
 // revolution, the fins projected into the view plane (a fin at roll angle phi shows its span
 // times |cos phi|), rail guides, inner parts dashed, the motor, the CG and CP markers, and the
 // length and largest diameter; beside it, the view from aft: the body, each fin at its roll
-// angle (its cant shows as the chord's sideways extent) and the rail guides on top.
+// angle (its cant shows as the chord's sideways extent), the rail guides on top, and each pod or
+// booster instance at its radius and angle with its own fins (turned with it).
+// The numbers and marks are those of the configuration the stability panel shows
+// (LiveAnalysis::shownConfiguration): the stages it switches off are drawn washed out with a
+// dashed outline (as OpenRocket greys inactive stages), and the CG, CP and motor of the rocket it
+// flies are drawn where that rocket sits in the rocket as built.
 // A click on a part names it (componentClicked; the Design page selects it); the selected part is
 // outlined. Repaints whenever the LiveAnalysis updates.
 #include "editor/LiveAnalysis.h"
@@ -11,6 +16,8 @@
 #include <QWidget>
 
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace loft::ui {
 
@@ -45,6 +52,22 @@ public:
     std::optional<Layout> layout(const QRectF& area) const;
     // Where a part is drawn in the side view (widget coordinates; empty rect if not drawn).
     QRectF partRect(const ComponentPath& path) const;
+    // The rocket's stages the shown configuration switches off (drawn washed out), fore to aft.
+    std::vector<ComponentPath> switchedOffStages() const;
+    // Where the shown configuration's rocket begins in the rocket as built: the as-built x of
+    // the fore end of its fore-most stage (0 unless the nose's stage is switched off). Its CG,
+    // CP and motor (positions from its own nose) are drawn this far aft.
+    double shownRocketOffset_m() const;
+    // One pod or booster instance in the view from aft: the set (index into
+    // RocketGeometry::pods), the instance, its roll angle from the top, its axis and largest
+    // radius in widget coordinates of `lay`. What drawAftView draws, in this order.
+    struct AftInstance {
+        int pod = 0, instance = 0;
+        double angle_rad = 0;
+        QPointF centre;
+        double radius_px = 0;
+    };
+    std::vector<AftInstance> aftInstances(const Layout& lay) const;
 
 signals:
     void componentClicked(const loft::ui::ComponentPath& path);
@@ -57,6 +80,11 @@ private:
     static bool layoutFor(const DesignAnalysis& a, const QRectF& area, Layout* lay);
     QRectF partRectIn(const ComponentPath& path, const Layout& lay) const;
     void drawAftView(QPainter& p, const Layout& lay, const RocketGeometry& g) const;
+    void drawSwitchedOffStages(QPainter& p, const Layout& lay, const RocketGeometry& g) const;
+    // True when the as-built position x lies in a stage the shown configuration switches off.
+    bool inStageSwitchedOff(double x_m) const;
+    // The [fore, aft] x of each switched-off stage.
+    std::vector<std::pair<double, double>> switchedOffRanges() const;
 
     LiveAnalysis* analysis_;
     std::optional<ComponentPath> selected_;

@@ -1,0 +1,198 @@
+// The profile per motor configuration and the pods from aft (issue 11 section 3: "the profile
+// draws every stage, booster and pod"):
+//  - with a named configuration shown (the stability panel's choice), the stages it switches off
+//    are the view's switchedOffStages and are drawn washed out (lighter than as built; the nose,
+//    which flies, unchanged), and the CG mark of the rocket it flies sits where that rocket sits
+//    in the rocket as built: a configuration that switches off the sustainer flies the booster
+//    alone, whose own positions start at its fore end, so its CG is drawn the sustainer's length
+//    (the sum of its body parts, Stage::length) further aft;
+//  - the view from aft draws every pod and booster instance of OpenRocket's pod examples at the
+//    set's radial distance and angle (PodSet::radialDistance_m, instanceAngle_rad, read from the
+//    tree, not from the geometry the view draws): the pod's body colour at each instance's axis.
+#include "DesignDocument.h"
+#include "UiTestSupport.h"
+#include "editor/LiveAnalysis.h"
+#include "editor/RocketProfileView.h"
+#include "editor/StabilityPanel.h"
+#include "model/PodSet.h"
+
+#include <QComboBox>
+#include <QImage>
+#include <QPainter>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace loft;
+using namespace loft::ui;
+
+namespace {
+
+const QSize kSize(1200, 400);
+
+QImage renderOf(const RocketProfileView& view)
+{
+    QImage img(kSize, QImage::Format_ARGB32);
+    QPainter p(&img);
+    view.render(p, QRectF(QPointF(), QSizeF(kSize)));
+    p.end();
+    return img;
+}
+
+int brightness(const QImage& img, QPointF at)
+{
+    const QColor c = img.pixelColor(at.toPoint());
+    return c.red() + c.green() + c.blue();
+}
+
+bool near(QColor a, QColor b, int tolerance)
+{
+    return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()) < tolerance;
+}
+
+// The bundled two-stage example with "Sustainer only" (booster off) and "Booster only"
+// (sustainer off).
+void openTwoStageWithConfigurations(DesignDocument& doc)
+{
+    const QString path = uitest::examplePath("two-stage-hpr.loft");
+    doc.open(path);
+    Design d(doc.design());
+    d.configurations.push_back({"Sustainer only", {"Booster"}});
+    d.configurations.push_back({"Booster only", {"Sustainer"}});
+    doc.resetDesign(d, path);
+}
+
+void choose(QComboBox* box, const QString& name)
+{
+    const int item = box->findData(name);
+    QVERIFY(item >= 0);
+    box->setCurrentIndex(item);
+    emit box->activated(item);
+}
+
+} // namespace
+
+class TestProfileConfigurations : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { uitest::isolateSettings(); }
+
+    void switchedOffStagesAreGreyedAndTheMarksFollow()
+    {
+        DesignDocument doc;
+        openTwoStageWithConfigurations(doc);
+        LiveAnalysis live(&doc);
+        StabilityPanel panel(&live);
+        RocketProfileView view(&live);
+        view.resize(kSize);
+        const Component& sustainer = *doc.rocket().child(0);
+        const Component& booster = *doc.rocket().child(1);
+        QCOMPARE(QString::fromStdString(booster.name()), QString("Booster"));
+
+        // As built: nothing greyed, the marks from the nose.
+        QVERIFY(view.switchedOffStages().empty());
+        QCOMPARE(view.shownRocketOffset_m(), 0.0);
+        const QImage built = renderOf(view);
+        const auto lay = view.layout(QRectF(QPointF(), QSizeF(kSize)));
+        QVERIFY(lay);
+        // Just inside the booster's top edge, halfway along it; and inside the nose cone.
+        const double boosterMid = booster.absoluteX() + 0.5 * booster.length();
+        const double boosterR = booster.child(0)->outerRadiusAt(0);
+        const QPointF inBooster = lay->side.at(boosterMid, boosterR) + QPointF(0, 3);
+        const Component& nose = *sustainer.child(0);
+        const QPointF inNose = lay->side.at(0.8 * nose.length(), 0.2 * nose.outerRadiusAt(nose.length()));
+
+        choose(panel.namedConfigurationBox(), "Sustainer only");
+        QCOMPARE(live.shownConfiguration(), std::string("Sustainer only"));
+        QCOMPARE(view.switchedOffStages(), std::vector<ComponentPath>{pathOf(booster)});
+        QCOMPARE(view.shownRocketOffset_m(), 0.0);
+        const QImage sustainerOnly = renderOf(view);
+        QVERIFY2(brightness(sustainerOnly, inBooster) > brightness(built, inBooster) + 15,
+                 qPrintable(QString("%1 vs %2").arg(brightness(sustainerOnly, inBooster)).arg(brightness(built, inBooster))));
+        QCOMPARE(sustainerOnly.pixelColor(inNose.toPoint()), built.pixelColor(inNose.toPoint()));
+
+        // The sustainer off: the booster flies alone, its CG drawn from its fore end as built.
+        choose(panel.namedConfigurationBox(), "Booster only");
+        QCOMPARE(view.switchedOffStages(), std::vector<ComponentPath>{pathOf(sustainer)});
+        double sustainerLength = 0;
+        for (const auto& part : sustainer.children())
+            if (part->isBodyComponent())
+                sustainerLength += part->length();
+        QVERIFY(sustainerLength > 0.5);
+        QVERIFY(std::abs(view.shownRocketOffset_m() - sustainerLength) < 1e-12);
+        QVERIFY2(live.current().valid, qPrintable(live.current().error));
+        const double cg = live.current().stability.cg_m;  // from the booster's fore end
+        QVERIFY(cg > 0 && cg < booster.length());
+        const QImage boosterOnly = renderOf(view);
+        // The CG mark's filled quarter (upper right of its centre), where the booster's CG is.
+        const QColor cgBlue(20, 60, 160);
+        const QPointF mark = lay->side.at(sustainerLength + cg, 0) + QPointF(4, -4);
+        QVERIFY2(near(boosterOnly.pixelColor(mark.toPoint()), cgBlue, 40),
+                 qPrintable(boosterOnly.pixelColor(mark.toPoint()).name()));
+        const QPointF unshifted = lay->side.at(cg, 0) + QPointF(4, -4);
+        QVERIFY(!near(boosterOnly.pixelColor(unshifted.toPoint()), cgBlue, 40));
+
+        // Back to as built: nothing greyed again.
+        choose(panel.namedConfigurationBox(), QString());
+        QVERIFY(view.switchedOffStages().empty());
+        QCOMPARE(renderOf(view).pixelColor(inBooster.toPoint()), built.pixelColor(inBooster.toPoint()));
+    }
+
+    void theAftViewShowsEveryPodAndBooster_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("pods") << "Pods--powered with recovery deployment.ork";
+        QTest::newRow("boosters") << "Parallel booster staging.ork";
+    }
+
+    void theAftViewShowsEveryPodAndBooster()
+    {
+        QFETCH(QString, file);
+        DesignDocument doc;
+        QStringList warnings;
+        doc.open(QStringLiteral(LOFT_SHARED_DIR "/openrocket/examples/") + file, &warnings);
+        LiveAnalysis live(&doc);
+        RocketProfileView view(&live);
+        view.resize(kSize);
+        const auto lay = view.layout(QRectF(QPointF(), QSizeF(kSize)));
+        QVERIFY2(lay, qPrintable(live.current().error));
+        const auto drawn = view.aftInstances(*lay);
+
+        // Where each instance of each set of the tree belongs, seen from aft (angles from the top).
+        std::vector<QPointF> expected;
+        doc.rocket().visit([&](const Component& c) {
+            if (!isInstanceSet(c.type()))
+                return;
+            const auto& set = static_cast<const PodSet&>(c);
+            for (int i = 0; i < set.instanceCount(); ++i) {
+                const double a = set.instanceAngle_rad(i);
+                expected.push_back(lay->aftCentre
+                                   + QPointF(std::sin(a), -std::cos(a)) * (set.radialDistance_m() * lay->aftScale));
+            }
+        });
+        QVERIFY(expected.size() >= 2);
+        QCOMPARE(drawn.size(), expected.size());
+        const QImage img = renderOf(view);
+        for (const QPointF& e : expected) {
+            bool found = false;
+            for (const auto& d : drawn)
+                found = found || QLineF(d.centre, e).length() < 0.5;
+            QVERIFY2(found, qPrintable(QString("no instance drawn at (%1, %2)").arg(e.x()).arg(e.y())));
+        }
+        // Each instance's body in the body's colour at its axis (the paper there before pods
+        // were drawn from aft); one a few pixels across is all outline.
+        int filled = 0;
+        for (const auto& d : drawn) {
+            QVERIFY(d.radius_px > 1);
+            if (d.radius_px < 5)
+                continue;
+            QVERIFY2(near(img.pixelColor(d.centre.toPoint()), QColor(226, 233, 243), 20),
+                     qPrintable(img.pixelColor(d.centre.toPoint()).name()));
+            ++filled;
+        }
+        QVERIFY(filled >= 2);
+    }
+};
+
+QTEST_MAIN(TestProfileConfigurations)
+#include "test_profile_configurations.moc"
