@@ -246,12 +246,21 @@ void drawAftTubeFins(QPainter& p, QPointF c, double s, const std::vector<TubeFin
 // Fins seen from aft about the body axis at c: fin k of a set at roll angle
 // roll + rotation_rad + 2 pi k / n from the top. A fin is its thickness wide, plus the sideways
 // run of its root chord when canted. A set in a stage the shown configuration switches off
-// (switchedOff of its leading edge) is drawn pale and dashed, as in the side view.
+// (switchedOff of its leading edge) is drawn pale and dashed, as in the side view; those are
+// drawn first, so that a flying set at the same angles shows over them.
 template <class SwitchedOff>
 void drawAftFins(QPainter& p, QPointF c, double s, const std::vector<FinGeometry>& fins, double roll,
                  const SwitchedOff& switchedOff)
 {
-    for (const auto& fin : fins) {
+    std::vector<const FinGeometry*> order;
+    for (const auto& fin : fins)
+        if (switchedOff(fin.xRootLeadingEdge_m))
+            order.push_back(&fin);
+    for (const auto& fin : fins)
+        if (!switchedOff(fin.xRootLeadingEdge_m))
+            order.push_back(&fin);
+    for (const FinGeometry* set : order) {
+        const FinGeometry& fin = *set;
         const bool off = switchedOff(fin.xRootLeadingEdge_m);
         p.setPen(off ? QPen(QColor(150, 155, 165), 1.0, Qt::DashLine) : QPen(QColor(40, 50, 70), 1.4));
         p.setBrush(off ? QColor(232, 234, 238) : QColor(150, 170, 190));

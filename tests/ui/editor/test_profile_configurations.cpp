@@ -14,6 +14,7 @@
 #include "editor/LiveAnalysis.h"
 #include "editor/RocketProfileView.h"
 #include "editor/StabilityPanel.h"
+#include "model/Assembly.h"
 #include "model/PodSet.h"
 
 #include <QComboBox>
@@ -110,6 +111,17 @@ private slots:
         QVERIFY2(brightness(sustainerOnly, inBooster) > brightness(built, inBooster) + 15,
                  qPrintable(QString("%1 vs %2").arg(brightness(sustainerOnly, inBooster)).arg(brightness(built, inBooster))));
         QCOMPARE(sustainerOnly.pixelColor(inNose.toPoint()), built.pixelColor(inNose.toPoint()));
+        // From aft, the flying sustainer's top fin shows over the booster's (larger, at the
+        // same angle) pale one: at its mid-span, the dark of a drawn fin (a fin seen edge-on is
+        // a few pixels wide, mostly outline), not the pale one's colours.
+        const RocketGeometry& g = live.current().geometry;
+        QCOMPARE(int(g.fins.size()), 2);
+        const FinGeometry& upper = g.fins.front().xRootLeadingEdge_m < g.fins.back().xRootLeadingEdge_m ? g.fins.front() : g.fins.back();
+        const FinGeometry& lower = &upper == &g.fins.front() ? g.fins.back() : g.fins.front();
+        QVERIFY(lower.planform.span_m > upper.planform.span_m && lower.rotation_rad == upper.rotation_rad);
+        const double midSpan = upper.bodyRadius_m + 0.5 * upper.planform.span_m;
+        const QPointF topFin = lay->aftCentre + QPointF(std::sin(upper.rotation_rad), -std::cos(upper.rotation_rad)) * (midSpan * lay->aftScale);
+        QVERIFY2(brightness(sustainerOnly, topFin) < 400, qPrintable(sustainerOnly.pixelColor(topFin.toPoint()).name()));
 
         // The sustainer off: the booster flies alone, its CG drawn from its fore end as built.
         choose(panel.namedConfigurationBox(), "Booster only");
