@@ -81,13 +81,17 @@ void drawBody(QPainter& p, const Frame& f, const std::vector<BodySegment>& body,
     }
 }
 
-void drawFins(QPainter& p, const Frame& f, const std::vector<FinGeometry>& fins, double axis = 0)
+// Fin k of a set at roll angle roll + rotation_rad + 2 pi k / n from the top (`roll`: the pod
+// instance's it sits on) shows its span times |cos| of that angle, on the body whose axis lies
+// `axis` above the rocket's.
+void drawFins(QPainter& p, const Frame& f, const std::vector<FinGeometry>& fins, double axis = 0, double roll = 0)
 {
     p.setPen(QPen(QColor(40, 50, 70), 1.4));
     for (const auto& fin : fins) {
         const int n = std::max(1, fin.count);
+        const double rotation = std::isfinite(fin.rotation_rad) ? fin.rotation_rad : 0.0;
         for (int k = 0; k < n; ++k) {
-            const double c = std::cos(2 * M_PI * k / n);
+            const double c = std::cos(roll + rotation + 2 * M_PI * k / n);
             if (std::abs(c) < 1e-3) {
                 // Edge-on: a fin pointing at the viewer shows as its root line.
                 continue;
@@ -104,19 +108,29 @@ void drawFins(QPainter& p, const Frame& f, const std::vector<FinGeometry>& fins,
     }
 }
 
-// Pod and booster sets beside the body: one instance above it and, for two or more, one below
-// (the side view of copies spread around the axis).
+// Pod and booster sets beside the body: instance i at roll angle phi_i from the top
+// (PodGeometry::instanceAngle_rad, as in the view from aft) seen from the side has its axis
+// d cos(phi_i) above the rocket's, and its fins turned with it; the ones turned away are drawn
+// first (as the tube fins).
 void drawPods(QPainter& p, const Frame& f, const RocketGeometry& g)
 {
+    struct Instance {
+        const PodGeometry* pod;
+        double phi;
+    };
+    std::vector<Instance> all;
     for (const auto& pod : g.pods)
-        for (double side : {1.0, -1.0}) {
-            if (side < 0 && pod.instances < 2)
-                continue;
-            const double axis = side * pod.radialDistance_m;
-            drawFins(p, f, pod.fins, axis);
-            if (!pod.body.empty())
-                drawBody(p, f, pod.body, axis);
-        }
+        for (int i = 0; i < std::max(1, pod.instances); ++i)
+            all.push_back({&pod, pod.instanceAngle_rad(i)});
+    std::stable_sort(all.begin(), all.end(), [](const Instance& a, const Instance& b) {
+        return std::sin(a.phi) * std::sin(a.phi) > std::sin(b.phi) * std::sin(b.phi);
+    });
+    for (const Instance& in : all) {
+        const double axis = in.pod->radialDistance_m * std::cos(in.phi);
+        drawFins(p, f, in.pod->fins, axis, in.phi);
+        if (!in.pod->body.empty())
+            drawBody(p, f, in.pod->body, axis);
+    }
 }
 
 void drawGuides(QPainter& p, const Frame& f, const RocketGeometry& g)

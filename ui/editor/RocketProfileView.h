@@ -1,7 +1,8 @@
 #pragma once
 // Side profile of the rocket, to scale, from the core geometry (Assembly.h): the body of
 // revolution, the fins projected into the view plane (a fin at roll angle phi shows its span
-// times |cos phi|), rail guides, inner parts dashed, the motor, the CG and CP markers, and the
+// times |cos phi|), each pod or booster instance with its axis d cos phi above the rocket's (d its
+// radial distance, phi its roll angle), rail guides, inner parts dashed, the motor, the CG and CP markers, and the
 // length and largest diameter; beside it, the view from aft: the body, each fin at its roll
 // angle (its cant shows as the chord's sideways extent), the rail guides on top, and each pod or
 // booster instance at its radius and angle with its own fins (turned with it).

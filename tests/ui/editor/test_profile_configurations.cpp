@@ -8,9 +8,14 @@
 //    (the sum of its body parts, Stage::length) further aft;
 //  - the view from aft draws every pod and booster instance of OpenRocket's pod examples at the
 //    set's radial distance and angle (PodSet::radialDistance_m, instanceAngle_rad, read from the
-//    tree, not from the geometry the view draws): the pod's body colour at each instance's axis.
+//    tree, not from the geometry the view draws): the pod's body colour at each instance's axis;
+//  - the side view draws each instance where it is seen from the side: three pods at 0, 120 and
+//    240 degrees from the top show one above the body at the radial distance d and two below
+//    at d cos 120 = -d / 2 (none at -d, where a second instance was drawn before).
 #include "DesignDocument.h"
 #include "UiTestSupport.h"
+#include "commands/SetPropertyCommand.h"
+#include "editor/ComponentActions.h"
 #include "editor/LiveAnalysis.h"
 #include "editor/RocketProfileView.h"
 #include "editor/StabilityPanel.h"
@@ -148,6 +153,42 @@ private slots:
         choose(panel.namedConfigurationBox(), QString());
         QVERIFY(view.switchedOffStages().empty());
         QCOMPARE(renderOf(view).pixelColor(inBooster.toPoint()), built.pixelColor(inBooster.toPoint()));
+    }
+
+    void theSideViewProjectsEachPod()
+    {
+        DesignDocument doc;
+        doc.resetDesign(uitest::finlessRocket(), QString());
+        LiveAnalysis live(&doc);
+        ComponentActions actions(&doc);
+        const Component* tube = doc.rocket().child(0)->child(1);
+        actions.setSelection(tube);
+        QVERIFY(actions.addComponent(ComponentType::PodSet));
+        const auto* pods = static_cast<const PodSet*>(tube->child(0));
+        doc.undoStack()->push(new SetPropertyCommand(&doc, PropertyTarget::component(pathOf(*pods)),
+                                                     PodSet::InstanceCountP, false, 3.0));
+        // Further out, so that the lower two show well below the body.
+        doc.undoStack()->push(new SetPropertyCommand(&doc, PropertyTarget::component(pathOf(*pods)),
+                                                     PodSet::RadialDistanceP, false, 0.06));
+        QCOMPARE(pods->instanceCount(), 3);
+        QCOMPARE(pods->angleOffset_rad(), 0.0);
+        RocketProfileView view(&live);
+        view.resize(kSize);
+        const auto lay = view.layout(QRectF(QPointF(), QSizeF(kSize)));
+        QVERIFY(lay);
+        const QImage img = renderOf(view);
+        const double x = pods->absoluteX() + 0.75 * pods->length();  // along the pods' tubes
+        const double d = pods->radialDistance_m();
+        const double bodyR = tube->outerRadiusAt(0);
+        const double podR = pods->child(1)->outerRadiusAt(0);
+        QVERIFY(d - podR > bodyR + 0.01);  // the pods stand clear of the body
+        const QColor bodyFill(226, 233, 243), paper(252, 252, 253);
+        QVERIFY2(near(img.pixelColor(lay->side.at(x, d).toPoint()), bodyFill, 20), "no pod above the body");
+        QVERIFY2(near(img.pixelColor(lay->side.at(x, -d).toPoint()), paper, 10), "a pod drawn at -d");
+        // The two at +-120 degrees: their lower halves show below the body, down to d / 2 + r.
+        const double belowBody = -(bodyR + 0.5 * (0.5 * d + podR - bodyR));
+        QVERIFY(0.5 * d + podR > bodyR + 0.005);
+        QVERIFY2(near(img.pixelColor(lay->side.at(x, belowBody).toPoint()), bodyFill, 20), "no pod below the body");
     }
 
     void theAftViewShowsEveryPodAndBooster_data()
