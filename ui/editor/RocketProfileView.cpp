@@ -3,6 +3,7 @@
 #include "widgets/UnitSystem.h"
 #include "model/FinSet.h"
 #include "model/MotorConfigurations.h"
+#include "model/PodSet.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -546,8 +547,20 @@ QRectF RocketProfileView::partRectIn(const ComponentPath& path, const Layout& la
     const Frame& f = lay.side;
     const double x = comp->absoluteX();
     const double len = comp->length();
+    // A part of a pod or booster set is drawn beside the body: found at the instance drawn
+    // highest (axis d cos phi, as drawPods draws it; partAt also tries its mirror image below).
+    // For a set inside a set only the nearest set's offset is taken.
+    double axis = 0;
+    for (const Component* a = comp->parent(); a; a = a->parent())
+        if (isInstanceSet(a->type())) {
+            const auto& set = static_cast<const PodSet&>(*a);
+            axis = -INFINITY;
+            for (int i = 0; i < std::max(1, set.instanceCount()); ++i)
+                axis = std::max(axis, set.radialDistance_m() * std::cos(set.instanceAngle_rad(i)));
+            break;
+        }
     auto box = [&](double x0, double x1, double r0, double r1) {
-        return QRectF(f.at(x0, r1), f.at(x1, r0)).normalized();
+        return QRectF(f.at(x0, axis + r1), f.at(x1, axis + r0)).normalized();
     };
     if (comp->isBodyComponent()) {
         const double r = std::max(comp->outerRadiusAt(0), comp->outerRadiusAt(len));

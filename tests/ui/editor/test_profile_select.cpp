@@ -1,11 +1,16 @@
 // The profile: a click on a part selects it in the tree (a fin before the tube it sits on, an
 // inner part before its body tube), the selection is outlined, and the view from aft shows one
 // fin at each of the set's roll angles (fin k of n at 2 pi k / n from the top) and none between.
+// A booster's parts are found where they are drawn, beside the body (OpenRocket's parallel
+// booster example: two boosters at 0 and 180 degrees, radial distance d): a click on the main
+// tube beside a booster picks the main tube, not the smaller booster tube of the same length
+// placed on the axis (as before), and a click at d above the axis picks the booster's tube.
 #include "editor/DesignEditorPage.h"
 #include "editor/LiveAnalysis.h"
 #include "editor/RocketProfileView.h"
 #include "UiTestSupport.h"
 #include "model/FinSet.h"
+#include "model/PodSet.h"
 
 #include <QImage>
 #include <QPainter>
@@ -85,6 +90,41 @@ private slots:
             QVERIFY2(near(img.pixelColor(a), finColour), qPrintable(QStringLiteral("fin %1 missing").arg(k)));
             QVERIFY2(!near(img.pixelColor(b), finColour), qPrintable(QStringLiteral("a fin between %1 and %2").arg(k).arg(k + 1)));
         }
+    }
+
+    void aBoostersPartsAreFoundBesideTheBody()
+    {
+        DesignDocument doc;
+        doc.open(QStringLiteral(LOFT_SHARED_DIR "/openrocket/examples/Parallel booster staging.ork"));
+        LiveAnalysis analysis(&doc);
+        RocketProfileView view(&analysis);
+        view.resize(1200, 400);
+        const PodSet* set = nullptr;
+        doc.rocket().visit([&](const Component& c) {
+            if (!set && c.type() == ComponentType::BoosterSet)
+                set = static_cast<const PodSet*>(&c);
+        });
+        QVERIFY(set);
+        QCOMPARE(set->instanceCount(), 2);
+        QCOMPARE(std::cos(set->instanceAngle_rad(0)), 1.0);
+        const Component* boosterTube = nullptr;
+        for (const auto& c : set->children())
+            if (c->type() == ComponentType::BodyTube)
+                boosterTube = c.get();
+        QVERIFY(boosterTube);
+        const Component* mainTube = set->parent();
+        QCOMPARE(mainTube->type(), ComponentType::BodyTube);
+        const auto lay = view.layout(QRectF(view.rect()));
+        QVERIFY(lay);
+        // Along the booster's tube, fore of the main fins.
+        const double x = boosterTube->absoluteX() + 0.15 * boosterTube->length();
+        QCOMPARE(view.partAt(lay->side.at(x, 0.5 * mainTube->outerRadiusAt(0))).value_or(ComponentPath{-1}), pathOf(*mainTube));
+        const QRectF r = view.partRect(pathOf(*boosterTube));
+        QVERIFY(r.contains(lay->side.at(x, set->radialDistance_m())));
+        QVERIFY(!r.contains(lay->side.at(x, 0)));
+        QCOMPARE(view.partAt(lay->side.at(x, set->radialDistance_m())).value_or(ComponentPath{-1}), pathOf(*boosterTube));
+        // And the lower booster, the mirror image.
+        QCOMPARE(view.partAt(lay->side.at(x, -set->radialDistance_m())).value_or(ComponentPath{-1}), pathOf(*boosterTube));
     }
 };
 
