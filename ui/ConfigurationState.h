@@ -2,12 +2,14 @@
 // Every fact about a design's named motor configurations (model/MotorConfiguration.h) in one
 // value, so that one undo command (commands/SetConfigurationsCommand.h) can take any edit of them
 // back: the list (names and the stages each switches off), every mount's per-configuration
-// motors (stages and pod / booster sets, by path), and the configuration each simulation flies.
+// motors (stages and pod / booster sets, by path), every part's per-configuration separation and
+// deployment, and the configuration each simulation flies.
 // An edit is made on a copy of the design with core's functions (renameConfiguration,
 // removeConfiguration, ...) and its state captured from that copy: core stays the one home of
 // what a rename or a removal reaches.
 #include "ComponentPath.h"
 #include "model/Design.h"
+#include "model/RecoveryDevice.h"
 
 #include <map>
 #include <string>
@@ -20,6 +22,10 @@ struct ConfigurationState {
     std::vector<MotorConfiguration> configurations;
     // Each stage's and pod/booster set's Stage/PodSet::configurationMotors, by path.
     std::vector<std::pair<ComponentPath, std::map<std::string, loft::MountMotor>>> mounts;
+    // Each stage's and booster set's separation rules and each recovery device's deployments
+    // per configuration (configurationSeparations, configurationDeployments), by path.
+    std::vector<std::pair<ComponentPath, std::map<std::string, loft::SeparationRule>>> separations;
+    std::vector<std::pair<ComponentPath, std::map<std::string, loft::Deployment>>> deployments;
     // The configuration each simulation flies, by list index (the active one's is
     // Design::configuration, its list entry's copy is not read: Design.h).
     std::vector<std::string> simulations;
@@ -33,5 +39,7 @@ struct ConfigurationState {
 // The per-configuration motors of a mount (a Stage or a pod/booster set); null for any other part.
 std::map<std::string, loft::MountMotor>* configurationMotorsOf(Component* c);
 const std::map<std::string, loft::MountMotor>* configurationMotorsOf(const Component* c);
+// The per-configuration separation rules of a Stage or booster set; null for any other part.
+std::map<std::string, loft::SeparationRule>* configurationSeparationsOf(Component* c);
 
 } // namespace loft::ui

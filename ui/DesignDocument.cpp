@@ -174,8 +174,9 @@ void DesignDocument::renameComponent(const ComponentPath& path, const std::strin
     Component* c = component(path);
     if (!c)
         return;
-    if (c->type() == ComponentType::Stage)  // the configurations name the stages they switch off
-        renameStage(*design_, static_cast<Stage&>(*c), name);
+    // The configurations name the stages and booster sets they switch off.
+    if (c->type() == ComponentType::Stage || c->type() == ComponentType::BoosterSet)
+        renameStage(*design_, *c, name);
     else
         c->setName(name);
 }

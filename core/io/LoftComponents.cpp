@@ -162,7 +162,7 @@ void writeLoftComponent(pugi::xml_node parent, const Component& c)
         if (!set.motorRef.empty() || !set.motorSettings.empty())
             writeLoftMotor(e, set.motorRef, set.motorSettings);
     }
-    writeLoftMountMotors(e, c);
+    writeLoftConfigurationEntries(e, c);
     if (c.type() == ComponentType::FreeformFinSet)
         writePointList(e, kFinPoints, static_cast<const FreeformFinSet&>(c).planformPoints());
     if (const auto* f = dynamic_cast<const FinSet*>(&c); f && !f->liftSlopeTable().empty())
@@ -225,6 +225,8 @@ std::unique_ptr<Component> readLoftComponent(const LoftXmlContext& ctx, const pu
         }
         if (name == "motor" && readLoftMountMotor(ctx, ch, *c, owner))
             continue;  // a named configuration's motor (io/LoftConfigurations.h)
+        if (readLoftRuleEntry(ctx, ch, *c, owner))
+            continue;  // a named configuration's separation or deployment (the same)
         if (type == ComponentType::Stage && name == "motor") {
             auto& st = static_cast<Stage&>(*c);
             if (!st.motorRef.empty() || !st.motorSettings.empty())

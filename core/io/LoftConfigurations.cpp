@@ -3,6 +3,7 @@
 #include "io/LoftMotor.h"
 #include "io/LoftProperties.h"
 #include "model/PodSet.h"
+#include "model/RecoveryDevice.h"
 #include "model/Rocket.h"
 
 #include <algorithm>
@@ -65,6 +66,70 @@ std::map<std::string, MountMotor>* entriesOf(Component& c)
     return const_cast<std::map<std::string, MountMotor>*>(entriesOf(static_cast<const Component&>(c)));
 }
 
+// A part's separation or deployment entries (<separation>, <deployment>): the element, the
+// part's properties an entry stands for (in spec order, the order they are written in), and the
+// entries as those properties' values.
+struct RuleEntries {
+    const char* element = nullptr;
+    std::vector<int> properties;
+    std::map<std::string, std::vector<double>> values;  // by configuration name
+};
+
+std::vector<double> valuesOf(const SeparationRule& r)
+{
+    return {static_cast<double>(static_cast<int>(r.event)), r.delay_s};
+}
+
+std::vector<double> valuesOf(const Deployment& d)
+{
+    return {static_cast<double>(static_cast<int>(d.event)), d.delay_s, d.altitude_m};
+}
+
+template <class Rule>
+std::map<std::string, std::vector<double>> valuesOf(const std::map<std::string, Rule>& entries)
+{
+    std::map<std::string, std::vector<double>> out;
+    for (const auto& [name, r] : entries)
+        out[name] = valuesOf(r);
+    return out;
+}
+
+// The rule entries `c` holds (element null for a part that holds none).
+RuleEntries ruleEntriesOf(const Component& c)
+{
+    if (c.type() == ComponentType::Stage)
+        return {"separation", {Stage::SeparationEventP, Stage::SeparationDelayP},
+                valuesOf(static_cast<const Stage&>(c).configurationSeparations)};
+    if (c.type() == ComponentType::BoosterSet)
+        return {"separation", {BoosterSet::SeparationEventP, BoosterSet::SeparationDelayP},
+                valuesOf(static_cast<const BoosterSet&>(c).configurationSeparations)};
+    if (const auto* d = dynamic_cast<const RecoveryDevice*>(&c))
+        return {"deployment",
+                {RecoveryDevice::DeployEventP, RecoveryDevice::DeployDelay, RecoveryDevice::DeployAltitude},
+                valuesOf(d->configurationDeployments)};
+    return {};
+}
+
+// Stores values `v` (in RuleEntries::properties order) as `c`'s entry for configuration `name`.
+void setRuleEntry(Component& c, const std::string& name, const std::vector<double>& v)
+{
+    if (c.type() == ComponentType::Stage || c.type() == ComponentType::BoosterSet) {
+        const SeparationRule r{static_cast<SeparationEvent>(static_cast<int>(v[0])), v[1]};
+        if (c.type() == ComponentType::Stage)
+            static_cast<Stage&>(c).configurationSeparations[name] = r;
+        else
+            static_cast<BoosterSet&>(c).configurationSeparations[name] = r;
+    } else if (auto* d = dynamic_cast<RecoveryDevice*>(&c)) {
+        d->configurationDeployments[name] = {static_cast<DeployEvent>(static_cast<int>(v[0])), v[2], v[1]};
+    }
+}
+
+bool holdsRule(const Component& c, const std::string& name)
+{
+    const RuleEntries r = ruleEntriesOf(c);
+    return r.values.count(name) > 0;
+}
+
 std::string quotedList(const std::vector<std::string>& names)
 {
     std::string s;
@@ -110,6 +175,23 @@ void writeLoftConfigurations(pugi::xml_node root, const Design& d)
         e.append_attribute("name") = c.name.c_str();
         for (const std::string& s : c.inactiveStages)
             e.append_child("inactive_stage").text() = s.c_str();
+    }
+}
+
+void writeLoftConfigurationEntries(pugi::xml_node part, const Component& c)
+{
+    const auto& specs = c.props().specs();
+    const RuleEntries rules = ruleEntriesOf(c);
+    const auto* entries = entriesOf(c);
+    if (entries)
+        writeLoftMountMotors(part, c);
+    for (const auto& [name, values] : rules.values) {
+        pugi::xml_node e = part.append_child(rules.element);
+        e.append_attribute("configuration") = name.c_str();
+        for (std::size_t i = 0; i < rules.properties.size(); ++i) {
+            const PropertySpec& spec = specs[static_cast<size_t>(rules.properties[i])];
+            e.append_child(spec.key.c_str()).text() = loftPropertyText(spec, values[i]).c_str();
+        }
     }
 }
 
@@ -181,18 +263,19 @@ void readLoftConfigurations(LoftXmlContext& ctx, const pugi::xml_node& list, Des
 
 void checkLoftInactiveStages(const LoftXmlContext& ctx, const pugi::xml_node& list, const Design& d)
 {
-    std::vector<std::string> stages;
+    std::vector<std::string> stages;  // and booster sets: a configuration switches them off alike
     if (d.rocket)
-        for (const auto& c : d.rocket->children())
-            if (c->type() == ComponentType::Stage)
-                stages.push_back(c->name());
+        d.rocket->visit([&](const Component& c) {
+            if (c.type() == ComponentType::Stage || c.type() == ComponentType::BoosterSet)
+                stages.push_back(c.name());
+        });
     const std::vector<pugi::xml_node> elements = configurationElements(list);
     for (size_t i = 0; i < elements.size(); ++i)
         for (const pugi::xml_node& x : elements[i].children("inactive_stage")) {
             const std::string stage = trimmed(x.child_value());
             if (std::find(stages.begin(), stages.end(), stage) == stages.end())
                 ctx.fail(x, owner(i) + "/inactive_stage",
-                         "no stage named '" + stage + "' in the rocket (its stages: "
+                         "no stage or booster set named '" + stage + "' in the rocket (its stages and booster sets: "
                              + quotedList(stages) + ")");
         }
 }
@@ -249,6 +332,51 @@ bool readLoftMountMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, 
     if (entries->count(name))
         ctx.warn(motor, entryOwner, "given twice; the last one is used");
     (*entries)[name] = std::move(m);
+    return true;
+}
+
+} // namespace loft
+
+namespace loft {
+
+bool readLoftRuleEntry(const LoftXmlContext& ctx, const pugi::xml_node& e, Component& part,
+                       const std::string& owner)
+{
+    const RuleEntries rules = ruleEntriesOf(part);
+    if (!rules.element || std::string(e.name()) != rules.element)
+        return false;
+    static const char* const known[] = {"configuration", nullptr};
+    const std::string field = owner + "/" + rules.element;
+    ctx.warnUnknownAttributes(e, field, known);
+    if (!e.attribute("configuration"))
+        ctx.fail(e, field + "/configuration",
+                 std::string("a <") + rules.element + "> entry names the motor configuration it is for");
+    const std::string name = readLoftConfigurationName(ctx, e, "configuration", field + "/configuration");
+    const std::string entryOwner = field + "[" + name + "]";
+    // The part's numbers, read as its own properties are (range, unit, choice names), from
+    // their defaults (as a motor entry's).
+    PropertySet numbers(&part.props().specs());
+    for (const pugi::xml_node& x : e.children()) {
+        if (x.type() != pugi::node_element)
+            continue;
+        const std::string key = x.name();
+        bool isRule = false;
+        for (int p : rules.properties)
+            isRule |= numbers.specs()[static_cast<size_t>(p)].key == key;
+        if (!isRule) {
+            ctx.warn(x, entryOwner + "/" + key, std::string("unknown element in <") + rules.element + "> ignored");
+            continue;
+        }
+        const int index = readLoftProperty(ctx, x, numbers, entryOwner);
+        if (numbers.sigma(index) > 0)
+            ctx.warn(x, entryOwner + "/" + key, "a configuration's numbers carry no sigma; it is ignored");
+    }
+    if (holdsRule(part, name))
+        ctx.warn(e, entryOwner, "given twice; the last one is used");
+    std::vector<double> values;
+    for (int p : rules.properties)
+        values.push_back(numbers.get(p));
+    setRuleEntry(part, name, values);
     return true;
 }
 

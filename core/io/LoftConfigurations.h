@@ -5,7 +5,7 @@
 //   <configurations active="Sustainer only">     the list; `active` (written when set): the one
 //     <configuration name="Full stack" />          the active simulation flies (Design::
 //     <configuration name="Sustainer only">        configuration, one home as the design's <motor>)
-//       <inactive_stage>Booster</inactive_stage>  a stage that does not fly in it, by name
+//       <inactive_stage>Booster</inactive_stage>  a stage or booster set that does not fly in it
 //     </configuration>
 //   </configurations>
 //
@@ -20,12 +20,23 @@
 //                                              one written; missing ones take their defaults)
 //   <motor configuration="NAME" />           the mount is empty in that configuration
 //
+// and after them, in a stage or booster set, one entry per configuration that separates it by
+// another rule, and in a parachute or streamer one per configuration that deploys it otherwise
+// (sorted by name; children as the part's own properties, every one written; missing ones
+// take their defaults):
+//
+//   <separation configuration="NAME">        <separation_event>, <separation_delay>
+//   <deployment configuration="NAME">        <deploy_event>, <deploy_delay>, <deploy_altitude>
+//
 // Errors (InputError naming file, line, field): a configuration name that is empty or given twice
 // ("configurations/configuration N/name"), an `active` that names none of them
 // ("configurations/active"), a mount entry naming no configuration of the list
-// ("<mount>/motor/configuration"), an inactive_stage that names no stage of the rocket
-// ("configurations/configuration N/inactive_stage"), an invalid number of an entry
-// ("<mount>/motor[NAME]/<key>"). A case's configuration is checked by readLoftConfigurationName.
+// ("<mount>/motor/configuration", "<part>/separation/configuration",
+// "<part>/deployment/configuration"; a <separation> or <deployment> without one fails alike), an
+// inactive_stage that names no stage or booster set of the rocket
+// ("configurations/configuration N/inactive_stage"), an invalid number of an entry (a bad event
+// name, a negative delay: "<mount>/motor[NAME]/<key>", "<part>/separation[NAME]/<key>",
+// "<part>/deployment[NAME]/<key>"). A case's configuration is checked by readLoftConfigurationName.
 #include "io/LoftXmlContext.h"
 #include "model/Design.h"
 
@@ -37,13 +48,16 @@ namespace loft {
 
 // Writes <configurations> when the design has any (a design without keeps its bytes).
 void writeLoftConfigurations(pugi::xml_node root, const Design& d);
-// Writes the entries of a stage or a pod / booster set (nothing for other components).
+// Writes every configuration entry of part `c`: a mount's motors, then a stage's or booster set's
+// <separation>s, a recovery device's <deployment>s (nothing for other components).
+void writeLoftConfigurationEntries(pugi::xml_node part, const Component& c);
+// Writes the motor entries of a stage or a pod / booster set (nothing for other components).
 void writeLoftMountMotors(pugi::xml_node mount, const Component& c);
 
 // Reads <configurations> into d.configurations and d.configuration, and gives `ctx` the names, so
 // that it is read before the rest of the file.
 void readLoftConfigurations(LoftXmlContext& ctx, const pugi::xml_node& list, Design& d);
-// Once the rocket is read: every inactive_stage of `list` names one of its stages.
+// Once the rocket is read: every inactive_stage of `list` names one of its stages or booster sets.
 void checkLoftInactiveStages(const LoftXmlContext& ctx, const pugi::xml_node& list, const Design& d);
 
 // The configuration `node`'s attribute `attribute` names (empty if it has none), checked against
@@ -56,5 +70,10 @@ std::string readLoftConfigurationName(const LoftXmlContext& ctx, const pugi::xml
 // returns false for the mount's own motor.
 bool readLoftMountMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, Component& mount,
                         const std::string& owner);
+
+// If `e` is a <separation> of a stage or booster set, or a <deployment> of a recovery device,
+// reads it into the part's entries and returns true; false for any other element.
+bool readLoftRuleEntry(const LoftXmlContext& ctx, const pugi::xml_node& e, Component& part,
+                       const std::string& owner);
 
 } // namespace loft

@@ -1,10 +1,15 @@
 #pragma once
-// Named motor configurations (OpenRocket's flight configurations): which motor each mount holds
-// and which stages fly. A design lists its configurations by name (Design::configurations); each
+// Named motor configurations (OpenRocket's flight configurations): which motor each mount holds,
+// how each stage and booster set separates, how each recovery device deploys, and which stages and
+// booster sets fly. A design lists its configurations by name (Design::configurations); each
 // mount (a stage above the aft-most, a pod or booster set) may hold, per configuration name, the
 // motor it carries in that configuration (Stage::configurationMotors,
-// PodSet::configurationMotors). A mount without an entry for a configuration carries its own
-// motor (Stage::motorRef ..., PodSet::motorRef ...), as in the design "as built". A simulation
+// PodSet::configurationMotors); each stage and booster set its separation rule
+// (configurationSeparations: SeparationRule, model/StagingEvents.h); each recovery device its
+// deployment (RecoveryDevice::configurationDeployments: Deployment). The entries live on the
+// part, so renaming a part needs nothing. A part without an entry for a configuration keeps its
+// own properties (Stage::motorRef ..., separation_event ..., deploy_event ...), as in the design
+// "as built". A simulation
 // (SimulationCase::configuration; the active one's is Design::configuration) flies one
 // configuration, or the design as built when it names none. model/MotorConfigurations.h applies
 // one; docs/design-format.md ("Motor configurations") is the file form.
@@ -37,8 +42,11 @@ struct MountMotor {
     bool empty() const { return motorRef.empty() && !motor; }
 };
 
-// A named configuration: its name (unique in the design, not empty) and the stages that do not
-// fly in it (by Stage name; every other stage flies). The motors are in the mounts.
+// A named configuration: its name (unique in the design, not empty) and the stages and booster
+// sets that do not fly in it (by Stage or BoosterSet name; every other one flies; a switched-off
+// booster set is left out with everything in it, as OpenRocket skips an inactive stage's mass
+// and aerodynamics, ../shared/docs/staging-notes.md "Aerodynamics and mass of assemblies"; its
+// parallel stage is a stage there). The motors and rules are in the parts.
 struct MotorConfiguration {
     std::string name;
     std::vector<std::string> inactiveStages;

@@ -85,8 +85,19 @@ public:
 
     // Its motor (PodSet::motorRef, motor) lights at launch.
 
+    // Its separation rule in each named configuration that gives it another, by configuration
+    // name (as a Stage's); a configuration without an entry separates it by the properties above.
+    // A configuration may also switch the whole set off, by name (MotorConfiguration::
+    // inactiveStages).
+    std::map<std::string, SeparationRule> configurationSeparations;
+
 protected:
     std::unique_ptr<Component> cloneSelf() const override { return std::make_unique<BoosterSet>(); }
+    void copyExtraFrom(const Component& o) override
+    {
+        PodSet::copyExtraFrom(o);
+        configurationSeparations = static_cast<const BoosterSet&>(o).configurationSeparations;
+    }
 };
 
 // How many copies of `c` the rocket holds: the product of the instance counts of the sets

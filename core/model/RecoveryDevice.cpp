@@ -8,11 +8,11 @@ std::vector<PropertySpec> recoverySpecs(double cd, double surfaceDensity, std::v
 {
     std::vector<PropertySpec> s{
         {"cd", "Drag coefficient", Quantity::Ratio, cd, 0, 5, true, {}, ""},
-        {"deploy_event", "Deploy at", Quantity::Choice, 0, 0, 5, false,
-         {"apogee", "altitude", "ejection", "separation", "lower_separation", "launch"},
+        {"deploy_event", "Deploy at", Quantity::Choice, 0, 0, 6, false,
+         {"apogee", "altitude", "ejection", "separation", "lower_separation", "launch", "never"},
          "apogee (+ delay); an altitude on the way down; the motor ejection charge of its "
          "stage; its stage's separation, or the separation of the stage below (+ delay); "
-         "launch (+ delay)"},
+         "launch (+ delay); never (stays packed)"},
         {"deploy_delay", "Deploy delay", Quantity::Time, 0, 0, 1000, false, {}, ""},
         {"deploy_altitude", "Deploy altitude", Quantity::Length, 200, 0, 1e5, false, {},
          "Above ground, on the way down (for deploy at altitude)"},

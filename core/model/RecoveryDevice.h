@@ -4,13 +4,31 @@
 // delay), a separation, or launch (+ delay). Packed, each is a cylinder of packed length and radius for mass and inertia.
 #include "model/Component.h"
 
+#include <map>
+#include <string>
+
 namespace loft {
 
 // Separation: when the device's own stage separates from the stage above; LowerSeparation: when
 // the stage below separates from the device's stage (each + delay). Launch: at the flight's time
-// 0 + delay (OpenRocket's "launch"), in a separated part too: its clock is the flight's. The
-// numbers are stored in files: a new event goes at the end.
-enum class DeployEvent { Apogee = 0, Altitude, Ejection, Separation, LowerSeparation, Launch };
+// 0 + delay (OpenRocket's "launch"), in a separated part too: its clock is the flight's. Never:
+// it stays packed for the whole flight (OpenRocket's "never"; a device whose ejection charge is
+// plugged), its packed mass aboard. The numbers are stored in files: a new event goes at the end.
+enum class DeployEvent { Apogee = 0, Altitude, Ejection, Separation, LowerSeparation, Launch, Never };
+
+// How a recovery device deploys in one named configuration (RecoveryDevice::
+// configurationDeployments, model/MotorConfiguration.h): overrides its own deploy_event,
+// deploy_altitude and deploy_delay.
+struct Deployment {
+    DeployEvent event = DeployEvent::Apogee;
+    double altitude_m = 200;
+    double delay_s = 0;
+    bool operator==(const Deployment& o) const
+    {
+        return event == o.event && altitude_m == o.altitude_m && delay_s == o.delay_s;
+    }
+    bool operator!=(const Deployment& o) const { return !(*this == o); }
+};
 
 class RecoveryDevice : public Component {
 public:
@@ -29,9 +47,17 @@ public:
     MassProperties computedMass() const override;
     // Mass of the deployed material (canopy/strip and lines), kg.
     virtual double materialMass() const = 0;
+    // Its deployment in each named configuration that gives it another (by configuration name;
+    // model/MotorConfigurations.h deploymentOf); a configuration without an entry deploys it by
+    // the properties above.
+    std::map<std::string, Deployment> configurationDeployments;
 
 protected:
     using Component::Component;
+    void copyExtraFrom(const Component& o) override
+    {
+        configurationDeployments = static_cast<const RecoveryDevice&>(o).configurationDeployments;
+    }
 };
 
 std::vector<PropertySpec> recoverySpecs(double cd, double surfaceDensity, std::vector<PropertySpec> own);

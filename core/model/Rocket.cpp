@@ -87,6 +87,7 @@ void Stage::copyExtraFrom(const Component& o)
     motorSettings = s.motorSettings;
     motor = s.motor;
     configurationMotors = s.configurationMotors;
+    configurationSeparations = s.configurationSeparations;
 }
 
 double Stage::length() const

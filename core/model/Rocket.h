@@ -67,6 +67,9 @@ public:
     // Its motor in each named configuration that gives it one (model/MotorConfiguration.h), by
     // configuration name; a configuration without an entry flies the fields above.
     std::map<std::string, MountMotor> configurationMotors;
+    // Its separation rule in each named configuration that gives it another, by configuration
+    // name; a configuration without an entry separates it by separation_event / separation_delay.
+    std::map<std::string, SeparationRule> configurationSeparations;
 
 protected:
     std::unique_ptr<Component> cloneSelf() const override { return std::make_unique<Stage>(); }

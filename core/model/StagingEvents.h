@@ -1,7 +1,8 @@
 #pragma once
 // The events that light a stage's motor and separate stages (OpenRocket's ignition and
 // separation events), shared by the stages (model/Rocket.h) and the motor configurations
-// (model/MotorConfiguration.h).
+// (model/MotorConfiguration.h), and a stage's or booster set's separation rule in one motor
+// configuration.
 
 namespace loft {
 
@@ -10,5 +11,14 @@ namespace loft {
 enum class IgnitionEvent { Automatic = 0, Launch, LowerBurnout, LowerEjection, Never };
 // What separates a stage from the stage above it (each stage but the uppermost).
 enum class SeparationEvent { Ejection = 0, Burnout, UpperIgnition, Launch, Never };
+
+// How a stage or booster set separates in one named configuration (Stage /
+// BoosterSet::configurationSeparations): overrides its own separation_event and separation_delay.
+struct SeparationRule {
+    SeparationEvent event = SeparationEvent::Ejection;
+    double delay_s = 0;
+    bool operator==(const SeparationRule& o) const { return event == o.event && delay_s == o.delay_s; }
+    bool operator!=(const SeparationRule& o) const { return !(*this == o); }
+};
 
 } // namespace loft

@@ -542,12 +542,10 @@ std::unique_ptr<Component> OrkRocketBuilder::recovery(const pugi::xml_node& e, b
     const std::string event = OrkXmlContext::text(dep, "deployevent").value_or("ejection");
     const double delay = ctx_.number(dep, "deploydelay", 0);
     const double altitude = ctx_.number(dep, "deployaltitude", 200);
-    if (event == "never") {
-        warn(dep, "never deploys in this configuration: kept as mass only");
-        return makeStandIn(*d);
-    }
     int loftEvent = 0;
-    if (event == "apogee") {
+    if (event == "never") {
+        loftEvent = static_cast<int>(DeployEvent::Never);  // stays packed, its packed mass aboard
+    } else if (event == "apogee") {
         loftEvent = static_cast<int>(DeployEvent::Apogee);
     } else if (event == "altitude") {
         loftEvent = static_cast<int>(DeployEvent::Altitude);

@@ -107,8 +107,12 @@ OrkConfigurationPlan planOrkConfigurations(const Design& d, const std::vector<Or
             const int n = ++nameUses[g.configuration];
             pc.name = n == 1 ? g.configuration : g.configuration + " (" + std::to_string(n) + ")";
         }
+        pc.configuration = g.configuration;
         pc.stageActive.assign(plan.stageCount, true);
         const MotorConfiguration* config = findConfiguration(d, g.configuration);
+        for (const PodSet* set : sets)
+            if (config && set->type() == ComponentType::BoosterSet && !config->isStageActive(set->name()))
+                pc.stageActive[number[set]] = false;
         std::size_t aftMost = stages.size();  // the aft-most stage that flies
         for (std::size_t i = 0; i < stages.size(); ++i) {
             const bool flies = !config || config->isStageActive(stages[i]->name());

@@ -12,7 +12,9 @@
 //  - in each, the aft-most flying stage's mount holds that simulation motor, every stage above
 //    and every pod / booster set the motor it carries in the configuration (carriedMotor), with
 //    its delay ("none" when plugged) and, for a stage, its ignition event and delay; the stages
-//    the configuration switches off are inactive.
+//    and booster sets the configuration switches off are inactive. (Each part's separation and
+//    deployment in it, where they differ from the part's own, OrkWriter.cpp writes from
+//    `configuration`.)
 // OpenRocket numbers stages (axial and booster sets) depth-first from the nose.
 #include "model/Design.h"
 #include "motor/Motor.h"
@@ -45,7 +47,8 @@ struct OrkPlannedMotor {
 struct OrkPlannedConfiguration {
     std::string id;
     std::string name;                  // empty: no <name> (OpenRocket names it by its motors)
-    std::vector<bool> stageActive;     // by OpenRocket stage number
+    std::string configuration;         // the Loft configuration it flies (empty: as built)
+    std::vector<bool> stageActive;     // by OpenRocket stage number (axial and booster sets)
     bool anyMotor = false;
 };
 

@@ -1,20 +1,25 @@
 // readOrkFile (OrkFile.h): the whole .ork design, every motor configuration and every stored
 // simulation, built from the single-configuration flights of OrkFile.cpp.
 //
-// How: the rocket is built once with every stage (the selected simulation's configuration's
-// motors in its mounts); each configuration is built the same way, all stages in, and each of
-// its mounts' motors (the stages above the aft-most, the pod and booster sets: the same tree
-// positions in both builds, since only stage activity changes the tree's shape) becomes that
-// mount's MountMotor. Each simulation's own motor is readOrkFlight's for it, the motors its
-// aft-most flying stage lights at launch folded into one (OrkFile.cpp assembleMotors).
+// How: the rocket is built once with every stage and booster set (the selected simulation's
+// configuration's motors and rules in its parts: the design as built); each configuration is
+// built the same way, everything in, and
+//  - each of its mounts' motors (the stages above the aft-most, the pod and booster sets: the
+//    same tree positions in both builds, since only stage activity changes the tree's shape)
+//    becomes that mount's MountMotor;
+//  - each stage's and booster set's separation rule (<separationconfiguration>) and each
+//    recovery device's deployment (<deploymentconfiguration>; "never" and a plugged ejection
+//    charge are DeployEvent::Never, so every build holds the same devices) that differs from
+//    the as-built one becomes the part's entry for the configuration (only where it differs:
+//    the as-built rules are the selected configuration's, which so needs none);
+//  - the stages and booster sets it switches off are its inactive stages, by name (made unique
+//    across both, as the configurations name them).
+// Each simulation's own motor is readOrkFlight's for it, the motors its aft-most flying stage
+// lights at launch folded into one (OrkFile.cpp assembleMotors).
 //
-// What a configuration changes in OpenRocket beyond motors and stage activity is the selected
-// simulation's in every case (model/MotorConfiguration.h holds no more): a stage's or booster
-// set's separation rule (<separationconfiguration>), a recovery device's deployment
-// (<deploymentconfiguration>), a switched-off booster set (its parts fly, its motor is empty),
-// and the import's per-flight substitutes (a motor Loft carries but does not fire, as mass; a
-// recovery device that never deploys because every motor is plugged, as mass; a cluster folded
-// into one tube).
+// What a configuration changes in OpenRocket beyond these is the selected simulation's in every
+// case: the import's per-flight substitutes (a motor Loft carries but does not fire, as mass; a
+// cluster folded into one tube).
 #include "model/MotorConfigurations.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
@@ -51,21 +56,35 @@ std::vector<Stage*> stagesOf(Rocket& r)
     return out;
 }
 
-std::vector<PodSet*> setsOf(Rocket& r)
+// The parts of `r` of the kind T (and `is`), in visiting order.
+template <class T>
+std::vector<T*> partsOf(Rocket& r, bool (*is)(const Component&))
 {
-    std::vector<PodSet*> out;
+    std::vector<T*> out;
     r.visitMutable([&](Component& c) {
-        if (isInstanceSet(c.type()))
-            out.push_back(static_cast<PodSet*>(&c));
+        if (is(c))
+            out.push_back(static_cast<T*>(&c));
     });
     return out;
 }
 
-// Stage names are how a configuration names the stages it switches off: made unique.
+bool isSet(const Component& c) { return isInstanceSet(c.type()); }
+bool isBoosterSet(const Component& c) { return c.type() == ComponentType::BoosterSet; }
+bool isRecovery(const Component& c) { return dynamic_cast<const RecoveryDevice*>(&c) != nullptr; }
+
+std::vector<PodSet*> setsOf(Rocket& r) { return partsOf<PodSet>(r, isSet); }
+
+// Stage and booster set names are how a configuration names the ones it switches off: made
+// unique across both.
 void uniqueStageNames(Rocket& r)
 {
+    std::vector<Component*> named;
+    for (Stage* s : stagesOf(r))
+        named.push_back(s);
+    for (BoosterSet* b : partsOf<BoosterSet>(r, isBoosterSet))
+        named.push_back(b);
     std::map<std::string, int> count;
-    for (Stage* s : stagesOf(r)) {
+    for (Component* s : named) {
         const std::string base = s->name();
         std::string name = base;
         for (int k = 2; count.count(name); ++k)
@@ -75,40 +94,15 @@ void uniqueStageNames(Rocket& r)
     }
 }
 
-// What a configuration changes in OpenRocket that a design holds once per part (the separation
-// rules of stages and booster sets, the recovery devices' deployment, and a device kept as mass
-// because every motor is plugged), as "stage 'Booster' separates otherwise" texts: `whole` is
-// the design's tree, `config` the same tree built for that configuration.
-std::vector<std::string> rulesItChanges(const Rocket& whole, const Rocket& config)
+// Part `whole`'s entry for configuration `name` when the same part built for it (`config`)
+// has another rule than the as-built one.
+template <class Part, class Rule, class Get>
+void keepIfOther(Part& whole, const Part& config, const std::string& name,
+                 std::map<std::string, Rule>& entries, Get get)
 {
-    struct Rule {
-        std::string what;
-        std::vector<double> values;
-    };
-    auto rules = [](const Rocket& r) {
-        std::vector<Rule> out;
-        r.visit([&](const Component& c) {
-            if (c.type() == ComponentType::Stage)
-                out.push_back({"stage '" + c.name() + "' separates", {c.prop(Stage::SeparationEventP),
-                                                                        c.prop(Stage::SeparationDelayP)}});
-            else if (c.type() == ComponentType::BoosterSet)
-                out.push_back({"booster set '" + c.name() + "' separates",
-                               {c.prop(BoosterSet::SeparationEventP), c.prop(BoosterSet::SeparationDelayP)}});
-            else if (c.type() == ComponentType::Parachute || c.type() == ComponentType::Streamer)
-                out.push_back({"'" + c.name() + "' deploys", {c.prop(RecoveryDevice::DeployEventP),
-                                                              c.prop(RecoveryDevice::DeployDelay),
-                                                              c.prop(RecoveryDevice::DeployAltitude)}});
-        });
-        return out;
-    };
-    const std::vector<Rule> a = rules(whole), b = rules(config);
-    if (a.size() != b.size())
-        return {"its recovery devices deploy otherwise (every motor plugged: they never deploy)"};
-    std::vector<std::string> out;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (a[i].values != b[i].values)
-            out.push_back(a[i].what + " otherwise");
-    return out;
+    const Rule r = get(config, std::string());
+    if (r != get(whole, std::string()))
+        entries[name] = r;
 }
 
 // The selected flight's warnings about its motor reference (a .loft names the motor by it).
@@ -148,6 +142,8 @@ Design readOrkFile(const std::string& path, Warnings* warnings, const std::strin
 
     const std::vector<Stage*> stages = stagesOf(rocket);
     const std::vector<PodSet*> sets = setsOf(rocket);
+    const std::vector<BoosterSet*> boosters = partsOf<BoosterSet>(rocket, isBoosterSet);
+    const std::vector<RecoveryDevice*> devices = partsOf<RecoveryDevice>(rocket, isRecovery);
     std::map<std::string, std::string> nameOfId;
     for (const OrkConfigurationEntry& e : listOrkConfigurations(path)) {
         nameOfId[e.config.id] = e.shownName;
@@ -156,27 +152,34 @@ Design readOrkFile(const std::string& path, Warnings* warnings, const std::strin
         for (std::size_t i = 0; i < stages.size() && i < whole.stageNumbers.size(); ++i)
             if (!e.config.isStageActive(whole.stageNumbers[i]))
                 mc.inactiveStages.push_back(stages[i]->name());
+        // A switched-off booster set (OpenRocket leaves it out of the flight as readOrkFlight
+        // does; configuredDesign removes it).
+        for (std::size_t i = 0; i < boosters.size() && i < whole.boosterSetNumbers.size(); ++i)
+            if (!e.config.isStageActive(whole.boosterSetNumbers[i]))
+                mc.inactiveStages.push_back(boosters[i]->name());
         d.configurations.push_back(mc);
         OrkFlight c = buildOrkFlight(path, {simulation, e.config.id, true}, nullptr);
-        const std::vector<Stage*> cStages = stagesOf(*c.design.rocket);
-        const std::vector<PodSet*> cSets = setsOf(*c.design.rocket);
-        if (cStages.size() != stages.size() || cSets.size() != sets.size())
+        Rocket& cr = *c.design.rocket;
+        const std::vector<Stage*> cStages = stagesOf(cr);
+        const std::vector<PodSet*> cSets = setsOf(cr);
+        const std::vector<BoosterSet*> cBoosters = partsOf<BoosterSet>(cr, isBoosterSet);
+        const std::vector<RecoveryDevice*> cDevices = partsOf<RecoveryDevice>(cr, isRecovery);
+        if (cStages.size() != stages.size() || cSets.size() != sets.size() || cBoosters.size() != boosters.size()
+            || cDevices.size() != devices.size())
             continue;  // cannot happen: stage activity is the only thing that shapes the tree
-        if (warnings && e.config.id != selected.configId) {
-            std::string changes;
-            for (const std::string& x : rulesItChanges(rocket, *c.design.rocket))
-                changes += (changes.empty() ? "" : "; ") + x;
-            if (!changes.empty())
-                warnings->push_back({{path, 0, "configuration"},
-                                     "in motor configuration '" + mc.name + "' OpenRocket's " + changes
-                                         + ": a Loft design holds one rule per part, and its simulations fly "
-                                           "the rules of the selected simulation's configuration"});
-        }
         // The aft-most stage's motor is each simulation's own.
         for (std::size_t i = 0; i + 1 < stages.size(); ++i)
             stages[i]->configurationMotors[mc.name] = carriedMotor(*cStages[i], {});
         for (std::size_t i = 0; i < sets.size(); ++i)
             sets[i]->configurationMotors[mc.name] = carriedMotor(*cSets[i], {});
+        auto stageRule = [](const Stage& s, const std::string& n) { return separationRule(s, n); };
+        auto boosterRule = [](const BoosterSet& s, const std::string& n) { return separationRule(s, n); };
+        for (std::size_t i = 0; i < stages.size(); ++i)
+            keepIfOther(*stages[i], *cStages[i], mc.name, stages[i]->configurationSeparations, stageRule);
+        for (std::size_t i = 0; i < boosters.size(); ++i)
+            keepIfOther(*boosters[i], *cBoosters[i], mc.name, boosters[i]->configurationSeparations, boosterRule);
+        for (std::size_t i = 0; i < devices.size(); ++i)
+            keepIfOther(*devices[i], *cDevices[i], mc.name, devices[i]->configurationDeployments, deploymentOf);
     }
     auto configurationOf = [&](const std::string& id) {
         const auto it = nameOfId.find(id);

@@ -372,6 +372,12 @@ OrkFlight buildOrkFlight(const std::string& path, const OrkFlightRequest& reques
     f.design.sourcePath = path;
     f.activeStages = static_cast<int>(rocket.activeStageNumbers.size());
     f.stageNumbers = rocket.activeStageNumbers;
+    f.design.rocket->visit([&](const Component& c) {
+        if (c.type() == ComponentType::BoosterSet) {
+            const auto it = rocket.boosterSetNumbers.find(&c);
+            f.boosterSetNumbers.push_back(it == rocket.boosterSetNumbers.end() ? -1 : it->second);
+        }
+    });
     f.notModelled = rocket.notModelled;
     const std::vector<const BoosterSet*> separating = separatingBoosterSets(*f.design.rocket);
     f.design.rocket->visit([&](const Component& c) {

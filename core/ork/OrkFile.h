@@ -129,6 +129,7 @@ struct OrkFlight {
     OrkStoredSimulation stored;        // the selected simulation (number 0: the file has none)
     int activeStages = 1;              // stages in the flown configuration
     std::vector<int> stageNumbers;     // OpenRocket's number of each stage of the tree, top first
+    std::vector<int> boosterSetNumbers;  // and of each booster set, in the tree's visiting order
     std::string configId;              // the motor configuration flown (empty: none)
     // Why this flight cannot equal OpenRocket's by construction (staging not simulated, pods,
     // simulation extensions, motors not found). Empty: fully modelled.

@@ -347,8 +347,10 @@ std::unique_ptr<Component> OrkRocketBuilder::instanceSet(const pugi::xml_node& e
     set(*s, "angle_offset", degToRad(ctx_.number(e, "angleoffset", 0)), e.child("angleoffset"));
     const pugi::xml_node radius = e.child("radiusoffset");
     setRadii_[s.get()] = {radius.attribute("method").value(), ctx_.number(e, "radiusoffset", 0)};
-    if (booster)
+    if (booster) {
         readSeparation(*s, e);
+        out_.boosterSetNumbers[s.get()] = stageNumber;
+    }
     for (const pugi::xml_node& ce : e.child("subcomponents").children()) {
         if (ce.type() != pugi::node_element)
             continue;
@@ -513,8 +515,8 @@ Component* OrkRocketBuilder::addTo(Component& parent, std::unique_ptr<Component>
 }
 
 // A recovery device set to deploy at the ejection charge never deploys when the stage's motors
-// are all plugged (delay "none"): OpenRocket fires no ejection event for them. It stays aboard
-// as mass.
+// are all plugged (delay "none"): OpenRocket fires no ejection event for them. It stays aboard,
+// packed (DeployEvent::Never), so that every configuration's tree holds the same devices.
 void OrkRocketBuilder::replacePluggedEjection(Rocket& rocket)
 {
     if (out_.activeStageNumbers.empty())
@@ -535,18 +537,14 @@ void OrkRocketBuilder::replacePluggedEjection(Rocket& rocket)
             devices.push_back(&c);
     });
     for (Component* d : devices) {
-        Component* parent = d->parent();
-        const int index = d->indexInParent();
-        std::unique_ptr<Component> owned = parent->takeChild(static_cast<std::size_t>(index));
-        auto standIn = makeStandIn(*owned, false);
+        d->mutableProps().set(RecoveryDevice::DeployEventP, static_cast<double>(static_cast<int>(DeployEvent::Never)));
         if (Warnings* w = ctx_.warnings()) {
             Warning warning;
-            warning.where = SourceLocation{ctx_.fileName(), 0, owned->name()};
+            warning.where = SourceLocation{ctx_.fileName(), 0, d->name()};
             warning.message = "deploys at the ejection charge, but the motors are plugged (delay 'none'): "
-                              "it never deploys and is kept as mass only";
+                              "it never deploys and stays packed";
             w->push_back(std::move(warning));
         }
-        parent->addChild(std::move(standIn), index);
     }
 }
 

@@ -42,6 +42,9 @@ struct OrkRocket {
     std::vector<OrkMountedMotor> motors;   // motors of the configuration, in tree order
     std::vector<std::string> notModelled;  // parts kept as mass only, and why
     std::vector<int> activeStageNumbers;   // axial stages flown, top first
+    // Each booster set's OpenRocket stage number, by the set built for it (valid while `rocket`
+    // holds it; OrkFlight::boosterSetNumbers lists them in tree order).
+    std::map<const Component*, int> boosterSetNumbers;
 };
 
 // Adds the launch mass of `count` motors `m` that Loft does not fire (an upper stage's, a pod's,

@@ -6,6 +6,7 @@
 #include "model/FinSet.h"
 #include "model/InnerParts.h"
 #include "model/MassComponent.h"
+#include "model/MotorConfigurations.h"
 #include "model/NoseCone.h"
 #include "model/PodSet.h"
 #include "model/Protuberances.h"
@@ -93,8 +94,38 @@ private:
     void component(pugi::xml_node parent, const Component& c);
     void motorMount(pugi::xml_node e, const std::vector<OrkPlannedMotor>& motors, const Component& tube);
     void simulation(pugi::xml_node sims, const Config& config, const OrkPlannedConfiguration& orConfig);
+    // A part's rule in each configuration the plan writes where it is not the part's own:
+    // <element configid="..."> written by write(element, rule(configuration)).
+    template <class Rule, class Write>
+    void configurationRules(pugi::xml_node e, const char* element, Rule rule, Write write) const
+    {
+        const auto own = rule(std::string());
+        for (const OrkPlannedConfiguration& pc : plan_.configurations) {
+            const auto r = rule(pc.configuration);
+            if (r == own)
+                continue;
+            pugi::xml_node x = e.append_child(element);
+            x.append_attribute("configid") = pc.id.c_str();
+            write(x, r);
+        }
+    }
+    void separationRules(pugi::xml_node e, const Component& stageOrSet) const;
     void collectConfigs();
 };
+
+// Each configuration's separation rule of a stage or booster set where it is not its own
+// (<separationconfiguration>, as OpenRocket writes it: event and delay).
+void Writer::separationRules(pugi::xml_node e, const Component& c) const
+{
+    auto rule = [&](const std::string& name) {
+        return c.type() == ComponentType::Stage ? separationRule(static_cast<const Stage&>(c), name)
+                                                : separationRule(static_cast<const BoosterSet&>(c), name);
+    };
+    configurationRules(e, "separationconfiguration", rule, [](pugi::xml_node x, const SeparationRule& r) {
+        text(x, "separationevent", kSeparationEvents[std::clamp(static_cast<int>(r.event), 0, 4)]);
+        number(x, "separationdelay", r.delay_s);
+    });
+}
 
 void Writer::common(pugi::xml_node e, const Component& c, bool positioned)
 {
@@ -338,10 +369,16 @@ void Writer::component(pugi::xml_node parent, const Component& c)
         number(e, "cd", r.cd());
         material(e, c, "material", Component::DensityP, "surface");
         // In DeployEvent's order.
-        static const char* const events[] = {"apogee", "altitude", "ejection", "separation", "lowerstageseparation", "launch"};
-        text(e, "deployevent", events[std::clamp(static_cast<int>(r.deployEvent()), 0, 5)]);
-        number(e, "deployaltitude", r.deployAltitude_m());
-        number(e, "deploydelay", r.deployDelay_s());
+        static const char* const events[] = {"apogee", "altitude", "ejection", "separation",
+                                             "lowerstageseparation", "launch", "never"};
+        auto deployment = [&](pugi::xml_node x, const Deployment& dep) {
+            text(x, "deployevent", events[std::clamp(static_cast<int>(dep.event), 0, 6)]);
+            number(x, "deployaltitude", dep.altitude_m);
+            number(x, "deploydelay", dep.delay_s);
+        };
+        deployment(e, deploymentOf(r, {}));
+        configurationRules(e, "deploymentconfiguration",
+                           [&](const std::string& name) { return deploymentOf(r, name); }, deployment);
         if (chute) {
             number(e, "diameter", p.get("diameter"));
             number(e, "linecount", p.get("line_count"));
@@ -367,6 +404,7 @@ void Writer::component(pugi::xml_node parent, const Component& c)
             const auto& b = static_cast<const BoosterSet&>(c);
             text(e, "separationevent", kSeparationEvents[std::clamp(b.separationEvent(), 0, 4)]);
             number(e, "separationdelay", b.separationDelay_s());
+            separationRules(e, b);
         }
         break;
     }
@@ -544,6 +582,7 @@ std::string Writer::run()
         const auto& stage = static_cast<const Stage&>(*s);
         text(st, "separationevent", kSeparationEvents[std::clamp(static_cast<int>(stage.separationEvent()), 0, 4)]);
         number(st, "separationdelay", stage.separationDelay_s());
+        separationRules(st, stage);
         pugi::xml_node parts = st.append_child("subcomponents");
         for (const auto& c : s->children())
             component(parts, *c);

@@ -52,6 +52,26 @@ inline Design simpleRocket(bool withParachute = true, double chuteDiameter_m = 0
     return d;
 }
 
+// A booster stage named "Booster": one 0.5 m, 54 mm tube (its own motor mount) with three fins.
+inline std::unique_ptr<Stage> boosterStage()
+{
+    auto stage = std::make_unique<Stage>();
+    stage->setName("Booster");
+    auto tube = std::make_unique<BodyTube>();
+    tube->setProperty(BodyTube::Length, 0.5);
+    tube->setProperty(BodyTube::OuterRadius, 0.027);
+    tube->setProperty(BodyTube::Thickness, 0.0015);
+    tube->setProperty(BodyTube::MotorMount, 1);
+    auto fins = std::make_unique<TrapezoidalFinSet>();
+    fins->setProperty(TrapezoidalFinSet::RootChord, 0.12);
+    fins->setProperty(TrapezoidalFinSet::TipChord, 0.05);
+    fins->setProperty(TrapezoidalFinSet::Span, 0.07);
+    fins->setProperty(TrapezoidalFinSet::Thickness, 0.004);
+    tube->addChild(std::move(fins));
+    stage->addChild(std::move(tube));
+    return stage;
+}
+
 // A motor of constant thrust `thrust_n` for `burn_s`, 38 mm x 0.3 m, with the given masses.
 inline Motor constantThrustMotor(double thrust_n, double burn_s, double propellant_kg, double total_kg)
 {

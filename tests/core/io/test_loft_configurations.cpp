@@ -7,6 +7,7 @@
 #include "ExpectInputError.h"
 #include "TextLines.h"
 #include "model/PodSet.h"
+#include "model/RecoveryDevice.h"
 #include "model/Rocket.h"
 
 #include <QtTest>
@@ -22,7 +23,10 @@ const std::string kFile = "configs.loft";
 
 // Two stages; the sustainer's entry for "Big" gives it another motor and other numbers, the pod
 // set on the booster is empty in "Big", the booster set flies another motor in it; "Sustainer
-// only" switches the booster off; the active case flies "Big", the second "Sustainer only".
+// only" switches the booster off (and the booster set by name); the active case flies "Big", the
+// second "Sustainer only". In "Big" the booster separates at burnout + 1.5 s and the sustainer's
+// parachute opens at 150 m; in "Sustainer only" the booster set never separates (its delay left
+// out: the default 0).
 const std::string kDesign = R"(<?xml version="1.0" encoding="UTF-8"?>
 <loft version="2">
   <rocket name="R">
@@ -35,9 +39,21 @@ const std::string kDesign = R"(<?xml version="1.0" encoding="UTF-8"?>
         <motor_plugged>true</motor_plugged>
         <dry_mass>0.05</dry_mass>
       </motor>
-      <bodytube name="Upper" />
+      <bodytube name="Upper">
+        <parachute name="Main">
+          <deployment configuration="Big">
+            <deploy_event>altitude</deploy_event>
+            <deploy_delay>0</deploy_delay>
+            <deploy_altitude>150</deploy_altitude>
+          </deployment>
+        </parachute>
+      </bodytube>
     </stage>
     <stage name="Booster">
+      <separation configuration="Big">
+        <separation_event>burnout</separation_event>
+        <separation_delay>1.5</separation_delay>
+      </separation>
       <bodytube name="Lower">
         <podset name="Pods">
           <motor ref="Estes:A8" />
@@ -49,6 +65,9 @@ const std::string kDesign = R"(<?xml version="1.0" encoding="UTF-8"?>
           <motor configuration="Big" ref="Estes:D12">
             <motor_delay>3</motor_delay>
           </motor>
+          <separation configuration="Sustainer only">
+            <separation_event>never</separation_event>
+          </separation>
           <bodytube name="Strap-on body" />
         </boosterset>
       </bodytube>
@@ -59,6 +78,7 @@ const std::string kDesign = R"(<?xml version="1.0" encoding="UTF-8"?>
     <configuration name="Big" />
     <configuration name="Sustainer only">
       <inactive_stage>Booster</inactive_stage>
+      <inactive_stage>Strap-ons</inactive_stage>
     </configuration>
   </configurations>
   <simulations active="1">
@@ -103,7 +123,7 @@ void checkAsWritten(const Design& d)
     QCOMPARE(d.configurations[0].name, std::string("Big"));
     QVERIFY(d.configurations[0].inactiveStages.empty());
     QCOMPARE(d.configurations[1].name, std::string("Sustainer only"));
-    QCOMPARE(d.configurations[1].inactiveStages, std::vector<std::string>{"Booster"});
+    QCOMPARE(d.configurations[1].inactiveStages, (std::vector<std::string>{"Booster", "Strap-ons"}));
     QCOMPARE(d.configuration, std::string("Big"));
     // The sustainer: its own motor, and its entry for "Big" with every number of the file.
     const Stage& s = stage(d, 0);
@@ -125,6 +145,22 @@ void checkAsWritten(const Design& d)
     QCOMPARE(strap.motorRef, std::string("Estes:D12"));
     QCOMPARE(strap.ejectionDelay_s, 3.0);
     QVERIFY(!strap.plugged);
+    // The separation and deployment entries, each on its part.
+    QCOMPARE(stage(d, 0).configurationSeparations.size(), size_t(0));
+    const Stage& booster = stage(d, 1);
+    QCOMPARE(booster.configurationSeparations.size(), size_t(1));
+    QCOMPARE(booster.configurationSeparations.at("Big").event, SeparationEvent::Burnout);
+    QCOMPARE(booster.configurationSeparations.at("Big").delay_s, 1.5);
+    const auto& strapOns = static_cast<const BoosterSet&>(setNamed(d, "Strap-ons"));
+    QCOMPARE(strapOns.configurationSeparations.size(), size_t(1));
+    QCOMPARE(strapOns.configurationSeparations.at("Sustainer only").event, SeparationEvent::Never);
+    QCOMPARE(strapOns.configurationSeparations.at("Sustainer only").delay_s, 0.0);
+    const auto& main = static_cast<const RecoveryDevice&>(*stage(d, 0).child(0)->child(0));
+    QCOMPARE(main.configurationDeployments.size(), size_t(1));
+    const Deployment& at150 = main.configurationDeployments.at("Big");
+    QCOMPARE(at150.event, DeployEvent::Altitude);
+    QCOMPARE(at150.altitude_m, 150.0);
+    QCOMPARE(at150.delay_s, 0.0);
     // The cases: the active one flies the design's configuration, the other its own.
     QCOMPARE(d.simulations.size(), size_t(2));
     QCOMPARE(d.simulations[0].configuration, std::string("Big"));
@@ -157,6 +193,8 @@ private slots:
         // empty mount as a bare element, the active case's configuration on the list only.
         QVERIFY(once.find("<motor configuration=\"Big\" ref=\"AeroTech:F20\">") != std::string::npos);
         QVERIFY(once.find("<motor configuration=\"Big\" />") != std::string::npos);
+        QVERIFY(once.find("<separation configuration=\"Big\">") != std::string::npos);
+        QVERIFY(once.find("<deployment configuration=\"Big\">") != std::string::npos);
         QVERIFY(once.find("<configurations active=\"Big\">") != std::string::npos);
         QVERIFY(once.find("<case name=\"Nominal\" />") != std::string::npos);
         QVERIFY(once.find("<case name=\"Upper\" configuration=\"Sustainer only\">") != std::string::npos);
@@ -185,6 +223,12 @@ private slots:
                 static_cast<Stage&>(c).configurationMotors.clear();
             else if (isInstanceSet(c.type()))
                 static_cast<PodSet&>(c).configurationMotors.clear();
+            if (c.type() == ComponentType::Stage)
+                static_cast<Stage&>(c).configurationSeparations.clear();
+            else if (c.type() == ComponentType::BoosterSet)
+                static_cast<BoosterSet&>(c).configurationSeparations.clear();
+            else if (auto* r = dynamic_cast<RecoveryDevice*>(&c))
+                r->configurationDeployments.clear();
         });
         const std::string text = serializeLoft(d);
         QVERIFY(text.find("configuration") == std::string::npos);
@@ -217,7 +261,8 @@ private slots:
             edited("<motor configuration=\"Big\" />", "<motor configuration=\"\" />"),
             "configuration=\"\"", "Pods/motor/configuration", "names no motor configuration");
         row("case names no configuration",
-            edited("configuration=\"Sustainer only\">", "configuration=\"Booster only\">"),
+            edited("<case name=\"Upper\" configuration=\"Sustainer only\">",
+                   "<case name=\"Upper\" configuration=\"Booster only\">"),
             "configuration=\"Booster only\"", "simulations/case 2/configuration",
             "no motor configuration named 'Booster only'");
         row("active names no configuration",
@@ -226,7 +271,30 @@ private slots:
         row("inactive stage names no stage",
             edited("<inactive_stage>Booster</inactive_stage>", "<inactive_stage>Middle</inactive_stage>"),
             "<inactive_stage>Middle", "configurations/configuration 2/inactive_stage",
-            "no stage named 'Middle' in the rocket (its stages: 'Sustainer', 'Booster')");
+            "no stage or booster set named 'Middle' in the rocket (its stages and booster sets: "
+            "'Sustainer', 'Booster', 'Strap-ons')");
+        row("separation names no configuration",
+            edited("<separation configuration=\"Big\">", "<separation configuration=\"Huge\">"),
+            "<separation configuration=\"Huge\"", "Booster/separation/configuration",
+            "no motor configuration named 'Huge'");
+        row("separation without a configuration",
+            edited("<separation configuration=\"Big\">", "<separation>"),
+            "<separation>", "Booster/separation/configuration", "names the motor configuration");
+        row("separation event unknown",
+            edited("<separation_event>burnout</separation_event>", "<separation_event>later</separation_event>"),
+            "<separation_event>later", "Booster/separation[Big]/separation_event", "'later' is not one of");
+        row("separation delay negative",
+            edited("<separation_delay>1.5</separation_delay>", "<separation_delay>-1</separation_delay>"),
+            "<separation_delay>-1", "Booster/separation[Big]/separation_delay", "must be at least 0 s");
+        row("deployment names no configuration",
+            edited("<deployment configuration=\"Big\">", "<deployment configuration=\"Small\">"),
+            "<deployment configuration=\"Small\"", "Main/deployment/configuration", "named 'Small'");
+        row("deployment event unknown",
+            edited("<deploy_event>altitude</deploy_event>", "<deploy_event>soon</deploy_event>"),
+            "<deploy_event>soon", "Main/deployment[Big]/deploy_event", "'soon' is not one of");
+        row("deployment delay negative",
+            edited("<deploy_delay>0</deploy_delay>", "<deploy_delay>-2</deploy_delay>"),
+            "<deploy_delay>-2", "Main/deployment[Big]/deploy_delay", "must be at least 0 s");
         row("entry number out of range",
             edited("<motor_delay>7</motor_delay>", "<motor_delay>-1</motor_delay>"),
             "<motor_delay>-1", "Sustainer/motor[Big]/motor_delay", "must be at least 0 s");

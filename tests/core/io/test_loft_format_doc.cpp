@@ -6,11 +6,13 @@
 #include "model/Assembly.h"
 #include "model/Component.h"
 #include "model/PodSet.h"
+#include "model/RecoveryDevice.h"
 #include "model/Rocket.h"
 
 #include "NearCompare.h"
 
 #include <QDir>
+
 #include <QtTest>
 
 #include <algorithm>
@@ -150,9 +152,19 @@ void TestLoftFormatDoc::configurationsExampleIsValid()
     Warnings w;
     const Design d = parseLoft(xml, "example.loft", &w);
     QVERIFY2(w.empty(), w.empty() ? "" : w.front().text().c_str());
-    QCOMPARE(d.configurations.size(), size_t(2));
+    QCOMPARE(d.configurations.size(), size_t(3));
     QCOMPARE(d.configuration, std::string("Long burn"));
     QCOMPARE(d.configurations[1].inactiveStages, std::vector<std::string>{"Booster"});
+    QCOMPARE(d.configurations[2].inactiveStages, std::vector<std::string>{"Strap-ons"});
+    // The booster separates at burnout + 0.2 s in "Long burn", the main opens at 300 m in it.
+    const auto& booster = static_cast<const Stage&>(*d.rocket->child(1));
+    QCOMPARE(booster.separationEvent(), SeparationEvent::Ejection);
+    QCOMPARE(booster.configurationSeparations.at("Long burn").event, SeparationEvent::Burnout);
+    QCOMPARE(booster.configurationSeparations.at("Long burn").delay_s, 0.2);
+    const auto& main = static_cast<const RecoveryDevice&>(*d.rocket->child(0)->child(1)->child(0));
+    QCOMPARE(main.deployEvent(), DeployEvent::Apogee);
+    QCOMPARE(main.configurationDeployments.at("Long burn").event, DeployEvent::Altitude);
+    QCOMPARE(main.configurationDeployments.at("Long burn").altitude_m, 300.0);
     const auto& sustainer = static_cast<const Stage&>(*d.rocket->child(0));
     const MountMotor& longBurn = sustainer.configurationMotors.at("Long burn");
     QCOMPARE(longBurn.motorRef, std::string("AeroTech:J90W"));

@@ -8,6 +8,7 @@
 #include "ork/OrkContainer.h"
 #include "model/MotorConfigurations.h"
 #include "model/PodSet.h"
+#include "model/RecoveryDevice.h"
 #include "model/Simulations.h"
 #include "ork/OrkFile.h"
 #include "ork/OrkWriter.h"
@@ -64,16 +65,6 @@ QStringList multiConfigurationFiles()
     return out;
 }
 
-// Flights that cannot be the same, and why: OpenRocket's configuration changes what a Loft
-// design holds once per part. Pods--powered with recovery deployment.ork gives its booster
-// another separation rule (burnout / never) and its pods' parachutes another deployment (launch
-// + 5.35 s / never) in each configuration; its design flies the selected simulation's (the
-// first) rules in every case, and readOrkFile warns so.
-bool rulesDiffer(const QString& file, int sim)
-{
-    return QFileInfo(file).fileName() == "Pods--powered with recovery deployment.ork" && sim >= 2;
-}
-
 bool sameFlight(const FlightResult& a, const FlightResult& b, double tol, QString* why)
 {
     auto near = [&](const char* what, double x, double y) {
@@ -120,6 +111,9 @@ private slots:
     void upperStageMotorsPerConfiguration();
     void switchedOffStagesAreTheConfigurations();
     void switchedOffBoosterFliesTheStagesAbove();
+    void rulesPerConfiguration();
+    void switchedOffBoosterSetIsLeftOut();
+    void rulesSurviveOrkLoftOrk();
     void orkToLoftRoundTrip();
     void exportKeepsConfigurationsAndFlights_data();
     void exportKeepsConfigurationsAndFlights();
@@ -160,14 +154,10 @@ void TestOrkConfigurations::everySimulationFliesItsConfiguration()
     const FlightResult cased = fly(simulationDesign(whole, sim - 1), nullptr);
     qInfo("readOrkFile case: apogee %.9g m at %.9g s, %zu branches", cased.apogee_m, cased.timeToApogee_s,
           cased.branches.size());
-    if (rulesDiffer(file, sim)) {
-        const std::string& name = whole.simulations[static_cast<std::size_t>(sim - 1)].configuration;
-        bool warned = false;
-        for (const Warning& x : designWarnings)
-            warned |= x.where.field == "configuration" && x.message.find("'" + name + "'") != std::string::npos;
-        QVERIFY2(warned, name.c_str());
-        QEXPECT_FAIL("", "the configuration's separation and deployment rules are the selected simulation's", Continue);
-    }
+    // Each configuration's separation and deployment rules are its own (the parts' entries), so
+    // the import has nothing to warn about them.
+    for (const Warning& x : designWarnings)
+        QVERIFY2(x.where.field != "configuration", x.text().c_str());
     QVERIFY2(sameFlight(cased, expected, 1e-9, &why), qPrintable(why));
 }
 
@@ -228,6 +218,147 @@ void TestOrkConfigurations::switchedOffBoosterFliesTheStagesAbove()
     QVERIFY(backOff);
     QCOMPARE(backOff->inactiveStages, off->inactiveStages);
     QVERIFY2(sameFlight(fly(simulationDesign(back, 2), nullptr), actual, 1e-9, &why), qPrintable(why));
+}
+
+void TestOrkConfigurations::rulesPerConfiguration()
+{
+    // Pods--powered with recovery deployment.ork, read by hand: the booster stage separates at
+    // "burnout" in configurations a35cf276 (Simulation 1's: the design as built here) and
+    // 797c5e3c, "never" in 98b9db2a and 5f878145. So the booster separates at burnout as built
+    // and holds entries ("never") for the last two only.
+    const QString file = kOr + "/examples/Pods--powered with recovery deployment.ork";
+    const Design& d = wholeDesign(file).first;
+    const Stage* booster = nullptr;
+    for (const auto& c : d.rocket->children())
+        if (c->name() == "Booster")
+            booster = static_cast<const Stage*>(c.get());
+    QVERIFY(booster);
+    QCOMPARE(booster->separationEvent(), SeparationEvent::Burnout);
+    QCOMPARE(booster->configurationSeparations.size(), std::size_t(2));
+    QCOMPARE(d.simulations.size(), std::size_t(4));
+    for (int sim : {2, 3})
+        QVERIFY(booster->configurationSeparations.count(d.simulations[static_cast<std::size_t>(sim)].configuration));
+    for (const auto& [name, rule] : booster->configurationSeparations) {
+        QCOMPARE(rule.event, SeparationEvent::Never);
+        LOFT_COMPARE_ABS(rule.delay_s, 0.0, 0);
+        QVERIFY2(findConfiguration(d, name), name.c_str());
+    }
+    // Some recovery device deploys otherwise in some configuration (the pods' parachutes:
+    // launch + 5.35 s or never), each entry naming a configuration of the design.
+    std::size_t deployments = 0;
+    d.rocket->visit([&](const Component& c) {
+        if (const auto* r = dynamic_cast<const RecoveryDevice*>(&c))
+            for (const auto& [name, dep] : r->configurationDeployments) {
+                ++deployments;
+                QVERIFY2(findConfiguration(d, name), name.c_str());
+                QVERIFY(dep != deploymentOf(*r, {}));
+            }
+    });
+    QVERIFY(deployments > 0);
+}
+
+void TestOrkConfigurations::switchedOffBoosterSetIsLeftOut()
+{
+    // Parallel booster staging.ork with its second configuration (Simulation 2's) switching the
+    // booster set (OpenRocket's stage 1, a parallel stage) off: readOrkFlight leaves it out with
+    // everything in it, as OpenRocket skips an inactive stage; the design keeps it and the
+    // configuration names it.
+    const std::string source = (kOr + "/examples/Parallel booster staging.ork").toStdString();
+    std::string xml = readOrkContainer(source).xml;
+    const std::string second = "<motorconfiguration configid=\"61807321-6072-430e-87cd-91fd258cb161\" default=\"true\">";
+    const std::size_t at = xml.find(second);
+    QVERIFY(at != std::string::npos);
+    const std::string on = "<stage number=\"1\" active=\"true\"/>";
+    const std::size_t stage = xml.find(on, at);
+    QVERIFY(stage != std::string::npos);
+    xml.replace(stage, on.size(), "<stage number=\"1\" active=\"false\"/>");
+    QTemporaryDir dir;
+    const std::string path = writeOrk(dir, "boosters off.ork", xml);
+    QVERIFY(!path.empty());
+    Warnings w;
+    const Design d = readOrkFile(path, &w);
+    std::size_t sets = 0;
+    d.rocket->visit([&](const Component& c) { sets += c.type() == ComponentType::BoosterSet; });
+    QCOMPARE(sets, std::size_t(1));  // in the design
+    QCOMPARE(d.simulations.size(), std::size_t(2));
+    const MotorConfiguration* off = findConfiguration(d, d.simulations[1].configuration);
+    QVERIFY(off);
+    QCOMPARE(off->inactiveStages, std::vector<std::string>{"Booster Set"});
+    const Design flown = configuredDesign(simulationDesign(d, 1));
+    sets = 0;
+    flown.rocket->visit([&](const Component& c) { sets += c.type() == ComponentType::BoosterSet; });
+    QCOMPARE(sets, std::size_t(0));  // not in the rocket that flies
+    QString why;
+    for (int sim : {1, 2}) {
+        const OrkFlight one = readOrkFlight(path, std::to_string(sim), &w);
+        const FlightResult expected = fly(one.design, one.motor ? &*one.motor : nullptr);
+        const FlightResult actual = fly(simulationDesign(d, sim - 1), nullptr);
+        qInfo("#%d: apogee %.9g / %.9g m, %zu / %zu branches", sim, actual.apogee_m, expected.apogee_m,
+              actual.branches.size(), expected.branches.size());
+        QVERIFY2(sameFlight(actual, expected, 1e-9, &why), qPrintable(why));
+    }
+    // Exported, the set stays switched off in that configuration and on in the other.
+    const std::string exported = writeOrk(dir, "exported.ork", serializeOrk(d, &w));
+    QVERIFY(!exported.empty());
+    const Design back = readOrkFile(exported, &w);
+    const MotorConfiguration* backOff = findConfiguration(back, off->name);
+    QVERIFY(backOff);
+    QCOMPARE(backOff->inactiveStages, off->inactiveStages);
+    QVERIFY(findConfiguration(back, d.simulations[0].configuration)->inactiveStages.empty());
+    for (int i : {0, 1})
+        QVERIFY2(sameFlight(fly(simulationDesign(back, i), nullptr), fly(simulationDesign(d, i), nullptr), 1e-9, &why),
+                 qPrintable(why));
+}
+
+void TestOrkConfigurations::rulesSurviveOrkLoftOrk()
+{
+    // Pods--powered with recovery deployment.ork -> .loft -> .ork: every part's separation and
+    // deployment in every configuration comes back, by configuration name.
+    const QString file = kOr + "/examples/Pods--powered with recovery deployment.ork";
+    const Design& d = wholeDesign(file).first;
+    QTemporaryDir dir;
+    const std::string loft = (dir.path() + "/pods.loft").toStdString();
+    writeLoftFile(d, loft);
+    Warnings w;
+    const Design viaLoft = readLoftFile(loft, &w);
+
+    const std::string ork = writeOrk(dir, "pods.ork", serializeOrk(viaLoft, &w));
+    QVERIFY(!ork.empty());
+    const Design back = readOrkFile(ork, &w);
+    // The rules of every part in every configuration, as the parts carry them.
+    auto rules = [](const Design& x) {
+        std::map<std::string, std::vector<double>> out;  // "configuration / part" -> rule
+        x.rocket->visit([&](const Component& c) {
+            for (const MotorConfiguration& mc : x.configurations) {
+                const std::string key = mc.name + " / " + c.name();
+                if (c.type() == ComponentType::Stage) {
+                    const SeparationRule r = separationRule(static_cast<const Stage&>(c), mc.name);
+                    out[key] = {double(int(r.event)), r.delay_s};
+                } else if (c.type() == ComponentType::BoosterSet) {
+                    const SeparationRule r = separationRule(static_cast<const BoosterSet&>(c), mc.name);
+                    out[key] = {double(int(r.event)), r.delay_s};
+                } else if (const auto* rd = dynamic_cast<const RecoveryDevice*>(&c)) {
+                    const Deployment dep = deploymentOf(*rd, mc.name);
+                    out[key] = {double(int(dep.event)), dep.altitude_m, dep.delay_s};
+                }
+            }
+        });
+        return out;
+    };
+    const auto want = rules(d);
+    QCOMPARE(rules(viaLoft), want);
+    QCOMPARE(rules(back), want);
+    // The .ork written from the .loft design flies it as it is (the export's own bound, as
+    // exportKeepsConfigurationsAndFlights). (The .loft hop itself moves this file's apogees by up
+    // to 2.2e-4 with every rule the same, measured: not of the rules, so not checked here.)
+    QCOMPARE(back.simulations.size(), d.simulations.size());
+    QString why;
+    for (std::size_t i = 0; i < d.simulations.size(); ++i) {
+        const int n = static_cast<int>(i);
+        QCOMPARE(back.simulations[i].configuration, d.simulations[i].configuration);
+        QVERIFY2(sameFlight(fly(simulationDesign(back, n), nullptr), fly(simulationDesign(viaLoft, n), nullptr), 1e-9, &why),
+                 qPrintable(QString("#%1: ").arg(n + 1) + why));
+    }
 }
 
 void TestOrkConfigurations::configurationsAreNamedAsOpenRocketShowsThem()

@@ -626,13 +626,13 @@ void TestOrkImport::deploymentOverridesPerConfiguration()
     const auto& pb = static_cast<const Parachute&>(*named(*fb.design.rocket, "P"));
     QCOMPARE(pb.deployEvent(), DeployEvent::Altitude);
     LOFT_COMPARE_ABS(pb.deployAltitude_m(), 150.0, 1e-12);
-    // "never": the parachute rides along as its mass, pi/4 0.5^2 0.05 + 4 x 0.4 x 0.002 kg.
+    // "never": the parachute rides along packed (Loft's never), its mass
+    // pi/4 0.5^2 0.05 + 4 x 0.4 x 0.002 kg at the middle of its packed length.
     const OrkFlight fc = readOrkFlight(t.path(), "C", &w);
-    QVERIFY(ofType(*fc.design.rocket, ComponentType::Parachute).empty());
-    const Component* standIn = named(*fc.design.rocket, "P (mass only)");
-    QVERIFY(standIn);
-    LOFT_COMPARE_REL(standIn->massProperties().mass_kg, M_PI / 4 * 0.25 * 0.05 + 4 * 0.4 * 0.002, 1e-12);
-    LOFT_COMPARE_ABS(standIn->absoluteX() + standIn->massProperties().cg_m, 0.1 + 0.05 + 0.025, 1e-12);
+    const auto& packed = static_cast<const Parachute&>(*named(*fc.design.rocket, "P"));
+    QCOMPARE(packed.deployEvent(), DeployEvent::Never);
+    LOFT_COMPARE_REL(packed.massProperties().mass_kg, M_PI / 4 * 0.25 * 0.05 + 4 * 0.4 * 0.002, 1e-12);
+    LOFT_COMPARE_ABS(packed.absoluteX() + packed.massProperties().cg_m, 0.1 + 0.05 + 0.025, 1e-12);
     // "launch" (+ delay): Loft's launch event, without a warning.
     Warnings wd;
     const OrkFlight fd = readOrkFlight(t.path(), "D", &wd);

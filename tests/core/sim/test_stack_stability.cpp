@@ -12,29 +12,6 @@
 
 using namespace loft;
 
-namespace {
-
-// A booster: one 0.5 m tube (its own motor mount) with three fins.
-std::unique_ptr<Stage> boosterStage()
-{
-    auto stage = std::make_unique<Stage>();
-    stage->setName("Booster");
-    auto tube = std::make_unique<BodyTube>();
-    tube->setProperty(BodyTube::Length, 0.5);
-    tube->setProperty(BodyTube::OuterRadius, 0.027);
-    tube->setProperty(BodyTube::Thickness, 0.0015);
-    tube->setProperty(BodyTube::MotorMount, 1);
-    auto fins = std::make_unique<TrapezoidalFinSet>();
-    fins->setProperty(TrapezoidalFinSet::RootChord, 0.12);
-    fins->setProperty(TrapezoidalFinSet::TipChord, 0.05);
-    fins->setProperty(TrapezoidalFinSet::Span, 0.07);
-    fins->setProperty(TrapezoidalFinSet::Thickness, 0.004);
-    tube->addChild(std::move(fins));
-    stage->addChild(std::move(tube));
-    return stage;
-}
-
-} // namespace
 
 class TestStackStability : public QObject {
     Q_OBJECT
@@ -47,7 +24,7 @@ private slots:
         sustainerOnly.rocket->child(0)->setName("Sustainer");
         Design two = test::simpleRocket(false);
         two.rocket->child(0)->setName("Sustainer");
-        two.rocket->addChild(boosterStage());
+        two.rocket->addChild(test::boosterStage());
 
         const auto stacks = stackStability(*two.rocket, &boosterMotor, {&sustainerMotor}, 0.3, 0);
         QCOMPARE(stacks.size(), size_t(2));
