@@ -301,12 +301,11 @@ void OrkRocketBuilder::readMotorMount(Component& tube, const pugi::xml_node& mm,
 // ---------------------------------------------------------------------------------------------
 // Stand-ins for parts Loft cannot model
 
-std::unique_ptr<Component> OrkRocketBuilder::makeStandIn(Component& c, bool applyOverrides)
+std::unique_ptr<Component> OrkRocketBuilder::makeStandIn(Component& c)
 {
     // Mass and CG of the part with everything inside it (its overrides and clusters applied),
     // about its own fore end.
-    if (applyOverrides)
-        applyMassOverrides(c);
+    applyMassOverrides(c);
     const MassProperties m = subtreeMass(c);
     forget(c);
     auto s = std::make_unique<MassComponent>();

@@ -131,7 +131,7 @@ private:
     // Adds c (read from e) to parent; `previous` is the part read from the element before e.
     Component* addTo(Component& parent, std::unique_ptr<Component> c, const pugi::xml_node& e,
                      const Component* previous = nullptr);
-    std::unique_ptr<Component> makeStandIn(Component& c, bool applyOverrides = true);
+    std::unique_ptr<Component> makeStandIn(Component& c);
     void replacePluggedEjection(Rocket& rocket);
     // A <podset> or <parallelstage> (booster) as a PodSet / BoosterSet with its body parts.
     std::unique_ptr<Component> instanceSet(const pugi::xml_node& e, int stageNumber, bool booster);

@@ -8,6 +8,7 @@
 #include "model/Design.h"
 #include "model/MotorConfigurations.h"
 #include "model/PodSet.h"
+#include "model/RecoveryDevice.h"
 #include "model/Simulations.h"
 
 #include <QtTest>
@@ -41,6 +42,9 @@ Design threeStages()
     set->setName("Strap-ons");
     set->motorRef = "Estes:A8";
     booster.children().front()->addChild(std::move(set));  // on the stage's body tube
+    auto chute = std::make_unique<Parachute>();
+    chute->setName("Main");
+    sustainer.children().front()->addChild(std::move(chute));  // at apogee, as built
     d.motorRef = "Estes:D12";
     return d;
 }
@@ -51,6 +55,16 @@ const Stage& stageNamed(const Design& d, const std::string& name)
         if (c->name() == name)
             return static_cast<const Stage&>(*c);
     throw std::runtime_error("no stage " + name);
+}
+
+RecoveryDevice& mainChute(Design& d)
+{
+    return static_cast<RecoveryDevice&>(*d.rocket->child(0)->child(0)->child(0));
+}
+
+BoosterSet& strapOns(Design& d)
+{
+    return static_cast<BoosterSet&>(*d.rocket->child(2)->child(0)->child(0));
 }
 
 const PodSet* setNamed(const Design& d, const std::string& name)
@@ -121,6 +135,47 @@ private slots:
         QCOMPARE(flown.motorRef, std::string("Estes:D12"));
     }
 
+    void rulesReplaceThePartsOwn()
+    {
+        // "Late": the Middle stage separates at its burnout + 0.3 s, the strap-ons never, the
+        // main opens at 120 m; the Booster stage has no entry and keeps its own rule.
+        Design d = threeStages();
+        d.configurations.push_back({"Late", {}});
+        const_cast<Stage&>(stageNamed(d, "Middle")).configurationSeparations["Late"] = {SeparationEvent::Burnout, 0.3};
+        strapOns(d).configurationSeparations["Late"] = {SeparationEvent::Never, 0};
+        mainChute(d).configurationDeployments["Late"] = {DeployEvent::Altitude, 120, 0};
+        QCOMPARE(separationRule(stageNamed(d, "Middle"), "Late").delay_s, 0.3);
+        QCOMPARE(separationRule(stageNamed(d, "Middle"), "").event, SeparationEvent::Ejection);
+        QCOMPARE(deploymentOf(mainChute(d), "Other").event, DeployEvent::Apogee);
+        d.configuration = "Late";
+        Design flown = configuredDesign(d);
+        const Stage& middle = stageNamed(flown, "Middle");
+        QCOMPARE(middle.separationEvent(), SeparationEvent::Burnout);
+        QCOMPARE(middle.separationDelay_s(), 0.3);
+        QCOMPARE(stageNamed(flown, "Booster").separationEvent(), SeparationEvent::Ejection);
+        QCOMPARE(static_cast<SeparationEvent>(strapOns(flown).separationEvent()), SeparationEvent::Never);
+        QCOMPARE(mainChute(flown).deployEvent(), DeployEvent::Altitude);
+        QCOMPARE(mainChute(flown).deployAltitude_m(), 120.0);
+        // The flown copy holds no entries; the original keeps its own rules.
+        QVERIFY(middle.configurationSeparations.empty() && mainChute(flown).configurationDeployments.empty());
+        QCOMPARE(mainChute(d).deployEvent(), DeployEvent::Apogee);
+    }
+
+    void switchedOffBoosterSetIsRemoved()
+    {
+        Design d = threeStages();
+        d.configurations.push_back({"No strap-ons", {"Strap-ons"}});
+        d.configuration = "No strap-ons";
+        const Design flown = configuredDesign(d);
+        QCOMPARE(flown.rocket->children().size(), size_t(3));  // every stage flies
+        QVERIFY(!setNamed(flown, "Strap-ons"));
+        QVERIFY(setNamed(d, "Strap-ons"));
+        // Renamed, it stays switched off.
+        renameStage(d, strapOns(d), "Side boosters");
+        QCOMPARE(d.configurations[0].inactiveStages, std::vector<std::string>{"Side boosters"});
+        QVERIFY(!setNamed(configuredDesign(d), "Side boosters"));
+    }
+
     void errorsNameTheConfiguration()
     {
         Design d = threeStages();
@@ -144,6 +199,9 @@ private slots:
         m.motorRef = "Estes:C6";
         const_cast<Stage&>(stageNamed(d, "Middle")).configurationMotors["A"] = m;
         const_cast<PodSet*>(setNamed(d, "Strap-ons"))->configurationMotors["A"] = m;
+        const_cast<Stage&>(stageNamed(d, "Middle")).configurationSeparations["A"] = {SeparationEvent::Never, 0};
+        strapOns(d).configurationSeparations["A"] = {SeparationEvent::Launch, 1};
+        mainChute(d).configurationDeployments["A"] = {DeployEvent::Launch, 200, 2};
         d.configuration = "A";
         storeActiveSimulation(d);
         d.simulations.push_back(captureSimulation(d, "Second"));
@@ -156,6 +214,10 @@ private slots:
         QCOMPARE(d.simulations[1].configuration, std::string("Alpha"));
         QCOMPARE(stageNamed(d, "Middle").configurationMotors.count("Alpha"), size_t(1));
         QCOMPARE(setNamed(d, "Strap-ons")->configurationMotors.count("Alpha"), size_t(1));
+        QCOMPARE(stageNamed(d, "Middle").configurationSeparations.count("Alpha"), size_t(1));
+        QCOMPARE(strapOns(d).configurationSeparations.count("Alpha"), size_t(1));
+        QCOMPARE(mainChute(d).configurationDeployments.count("Alpha"), size_t(1));
+        QCOMPARE(mainChute(d).configurationDeployments.count("A"), size_t(0));
 
         QVERIFY(removeConfiguration(d, "Alpha"));
         QVERIFY(!removeConfiguration(d, "Alpha"));
@@ -164,6 +226,9 @@ private slots:
         QVERIFY(d.simulations[1].configuration.empty());
         QVERIFY(stageNamed(d, "Middle").configurationMotors.empty());
         QVERIFY(setNamed(d, "Strap-ons")->configurationMotors.empty());
+        QVERIFY(stageNamed(d, "Middle").configurationSeparations.empty());
+        QVERIFY(strapOns(d).configurationSeparations.empty());
+        QVERIFY(mainChute(d).configurationDeployments.empty());
     }
 
     void renamingAStageKeepsItSwitchedOff()
