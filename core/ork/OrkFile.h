@@ -45,7 +45,8 @@
 //     instance); the others (upper-stage clusters, other ignition events) are carried as mass
 //     and not fired. A recovery device
 //     set to deploy at ejection never deploys if every motor is plugged (delay "none"), as in
-//     OpenRocket; one that never deploys is carried as mass. Deployment events Loft does not
+//     OpenRocket; one that never deploys ("never", or so plugged) stays packed
+//     (DeployEvent::Never), its packed mass aboard. Deployment events Loft does not
 //     have ("launch", stage separations) deploy at apogee, with a warning.
 //   launch conditions: rod length, angle, direction (into the wind if so stored), average wind,
 //     turbulence intensity, direction, multi-level wind (altitudes above the site), site
@@ -154,13 +155,16 @@ OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, 
 //    shows it (its <name>, else "[C6-7; B6-0]", made unique), the stages it switches off;
 //  - per configuration, each stage above the aft-most and each pod/booster set holds its
 //    MountMotor (model/MotorConfiguration.h): the curve by digest, delay, plugged ("none"),
-//    ignition event and delay;
+//    ignition event and delay; each stage, booster set and recovery device whose separation
+//    or deployment differs from its as-built one (the selected configuration's) holds its
+//    SeparationRule / Deployment; the stages and booster sets it switches off are its
+//    inactive stages;
 //  - Design::simulations: every stored simulation with OpenRocket's results, its
 //    configuration, and its motor that of the aft-most stage its configuration flies (the
 //    motors that stage lights at launch folded into one, Design::motor, as readOrkFlight's);
 //    the selected one active.
 // Flying simulation N of it (simulationDesign, then resolveDesign) flies readOrkFlight(N)'s
-// rocket except where a configuration changes more than motors (OrkDesignReader.cpp lists it).
+// rocket except for the per-flight substitutes OrkDesignReader.cpp lists.
 // Its motorRef names the primary motor ("Estes:A8"); a configuration of several motors keeps
 // only the first there (warned).
 Design readOrkFile(const std::string& path, Warnings* warnings, const std::string& simulation = {});
