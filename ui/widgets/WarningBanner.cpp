@@ -25,15 +25,25 @@ WarningBanner::WarningBanner(DesignDocument* doc, LiveFlight* live, QWidget* par
 
 void WarningBanner::refresh()
 {
+    // The parts simulated otherwise than designed, named in the headline; a flight that fails
+    // (it tumbles, it cannot be set up) is simulated as designed and is said apart.
     QStringList affected;
-    for (const WarningsList::Entry& e : list_->entries())
+    int asDesigned = 0;
+    for (const WarningsList::Entry& e : list_->entries()) {
+        if (e.outcome)
+            continue;
+        ++asDesigned;
         if (!e.part.isEmpty() && !affected.contains(e.part))
             affected << e.part;
+    }
     const int n = static_cast<int>(list_->entries().size());
-    headline_->setText(affected.isEmpty()
-                           ? tr("\u26a0 Not simulated as designed (%n warning(s) below)", "", n)
-                           : tr("\u26a0 Not simulated as designed: %1 (%n warning(s) below)", "", n)
-                                 .arg(affected.join(QStringLiteral(", "))));
+    if (asDesigned == 0)
+        headline_->setText(tr("\u26a0 The flight does not complete (%n warning(s) below)", "", n));
+    else if (affected.isEmpty())
+        headline_->setText(tr("\u26a0 Not simulated as designed (%n warning(s) below)", "", n));
+    else
+        headline_->setText(tr("\u26a0 Not simulated as designed: %1 (%n warning(s) below)", "", n)
+                               .arg(affected.join(QStringLiteral(", "))));
     setVisible(n > 0);
 }
 

@@ -54,12 +54,13 @@ void WarningsList::refresh()
         for (const Warning& w : o.located)
             entries_.append(entryOf(w));
         if (!o.ran)
-            entries_.append({tr("flight"), QString(), tr("cannot be simulated: %1").arg(o.error)});
+            entries_.append({tr("flight"), QString(), tr("cannot be simulated: %1").arg(o.error), true});
         else if (!o.result.ok())
             entries_.append({tr("flight"), QString(),
                              tr("fails: %1").arg(QString::fromStdString(o.result.failureMessage.empty()
                                                                            ? failureKey(o.result.failure)
-                                                                           : o.result.failureMessage))});
+                                                                           : o.result.failureMessage)),
+                             true});
     }
     QStringList lines;
     for (const Entry& e : entries_) {

@@ -25,6 +25,9 @@ public:
         QString part;     // the part or field named by the warning; may be empty
         QString source;   // "rocket.ork:42", "rocket.ork" or "" (set in the UI)
         QString message;
+        // The flight's own outcome (it fails or cannot be set up), not a part simulated otherwise
+        // than designed: the banner's headline says so apart.
+        bool outcome = false;
     };
     const QList<Entry>& entries() const { return entries_; }
     // The shown text (one paragraph per entry).

@@ -24,6 +24,7 @@
 #include "sim/MotorSetup.h"
 #include "widgets/QuantityField.h"
 #include "widgets/UnitSystem.h"
+#include "commands/SetMotorCommand.h"
 #include "widgets/WarningBanner.h"
 
 #include <QCheckBox>
@@ -291,6 +292,17 @@ private slots:
                                                       false, mount.tube->prop(thickness) + 0.002));
         QTRY_VERIFY(!banner->isHidden());
         QVERIFY(banner->headline()->text().contains(QStringLiteral("motor mount")));
+        doc->undoStack()->undo();
+        QTRY_VERIFY(!w.editorPage()->liveFlight()->isPending() && banner->isHidden());
+
+        // A flight that does not complete (here: no motor) is the design simulated as designed:
+        // the banner says the flight fails, not that anything is simulated otherwise.
+        doc->undoStack()->push(new SetMotorCommand(doc, std::string()));
+        QTRY_VERIFY(!w.editorPage()->liveFlight()->isPending() && !banner->isHidden());
+        QVERIFY2(!banner->headline()->text().contains(QStringLiteral("Not simulated as designed")),
+                 qPrintable(banner->headline()->text()));
+        QVERIFY2(banner->headline()->text().contains(QStringLiteral("does not complete")),
+                 qPrintable(banner->headline()->text()));
         doc->undoStack()->undo();
         QTRY_VERIFY(!w.editorPage()->liveFlight()->isPending() && banner->isHidden());
     }
