@@ -75,9 +75,9 @@ void apply(Component& c, const SeparationRule& r)
 {
     const bool stage = c.type() == ComponentType::Stage;
     PropertySet& p = c.mutableProps();
-    p.set(stage ? Stage::SeparationEventP : BoosterSet::SeparationEventP,
+    p.set(stage ? int(Stage::SeparationEventP) : int(BoosterSet::SeparationEventP),
           static_cast<double>(static_cast<int>(r.event)));
-    p.set(stage ? Stage::SeparationDelayP : BoosterSet::SeparationDelayP, r.delay_s);
+    p.set(stage ? int(Stage::SeparationDelayP) : int(BoosterSet::SeparationDelayP), r.delay_s);
 }
 
 void apply(Component& c, const Deployment& d)

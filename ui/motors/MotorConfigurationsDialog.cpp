@@ -136,7 +136,8 @@ MotorConfigurationsDialog::MotorConfigurationsDialog(DesignDocument* doc, QWidge
     message_->hide();
     table_ = new QTableWidget(0, ColumnCount, this);
     table_->setHorizontalHeaderLabels({tr("Mount"), tr("Flies"), tr("Motor"), tr("Ejection delay"), tr("Plugged"),
-                                       tr("Ignition"), tr("Ignition delay")});
+                                       tr("Ignition"), tr("Ignition delay"), tr("Separation"),
+                                       tr("Separation delay")});
     table_->setSelectionMode(QAbstractItemView::NoSelection);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
@@ -434,6 +435,7 @@ void MotorConfigurationsDialog::fillRow(int r)
     } else {
         setText(FliesCol, QString());
     }
+    fillSeparation(r, stageFlies);
 
     const std::optional<loft::MountMotor> own = entry(r);
     const loft::MountMotor shown = own ? *own : ownMotor(*part);
@@ -533,6 +535,96 @@ void MotorConfigurationsDialog::fillRow(int r)
         setText(IgnitionCol, row.booster ? tr("launch") : tr("with its stage"));
         setText(IgnitionDelayCol, QStringLiteral("\u2014"));
     }
+}
+
+// The row's separation columns: an event and a delay for a stage below the uppermost and for a
+// booster set that flies; a dash for any other.
+void MotorConfigurationsDialog::fillSeparation(int r, bool flies)
+{
+    const SeparationRule* rule = nullptr;
+    SeparationRule shown;
+    const std::string name = selectedConfiguration().toStdString();
+    const Component* part = doc_->component(rowPath(r));
+    const Row& row = rows_[static_cast<size_t>(r)];
+    if (part && flies && row.stage && row.path.front() > 0) {
+        shown = separationRule(static_cast<const Stage&>(*part), name);
+        rule = &shown;
+    } else if (part && flies && part->type() == ComponentType::BoosterSet) {
+        shown = separationRule(static_cast<const BoosterSet&>(*part), name);
+        rule = &shown;
+    }
+    if (!rule) {
+        for (int col : {SeparationCol, SeparationDelayCol}) {
+            auto* item = new QTableWidgetItem(QStringLiteral("\u2014"));
+            item->setForeground(palette().color(QPalette::Disabled, QPalette::Text));
+            item->setToolTip(row.stage ? tr("The uppermost stage does not separate") : QString());
+            table_->setItem(r, col, item);
+        }
+        return;
+    }
+    const int eventP = row.stage ? int(Stage::SeparationEventP) : int(BoosterSet::SeparationEventP);
+    const int delayP = row.stage ? int(Stage::SeparationDelayP) : int(BoosterSet::SeparationDelayP);
+    const auto& specs = part->props().specs();
+    auto* event = new QComboBox;
+    for (const std::string& choice : specs[static_cast<size_t>(eventP)].choices)
+        event->addItem(prettyChoice(choice));
+    event->setCurrentIndex(static_cast<int>(shown.event));
+    event->setToolTip(tr("What separates it from the stack above in this configuration"));
+    auto* delay = new QDoubleSpinBox;
+    delay->setRange(specs[static_cast<size_t>(delayP)].min, specs[static_cast<size_t>(delayP)].max);
+    delay->setDecimals(1);
+    delay->setSuffix(tr(" s"));
+    delay->setValue(shown.delay_s);
+    connect(event, QOverload<int>::of(&QComboBox::activated), this,
+            [this, r, delay](int e) { setSeparation(r, e, delay->value()); });
+    connect(delay, &QDoubleSpinBox::editingFinished, this, [this, r, event, delay] {
+        setSeparation(r, event->currentIndex(), delay->value());
+    });
+    table_->setItem(r, SeparationCol, new QTableWidgetItem);
+    table_->setCellWidget(r, SeparationCol, event);
+    table_->setItem(r, SeparationDelayCol, new QTableWidgetItem);
+    table_->setCellWidget(r, SeparationDelayCol, delay);
+}
+
+bool MotorConfigurationsDialog::setSeparation(int row, int separationEvent, double delay_s)
+{
+    if (row < 0 || row >= rowCount() || separationEvent < 0
+        || separationEvent > static_cast<int>(SeparationEvent::Never) || !(delay_s >= 0))
+        return false;
+    const Row& r = rows_[static_cast<size_t>(row)];
+    const Component* part = doc_->component(r.path);
+    const std::string name = selectedConfiguration().toStdString();
+    const MotorConfiguration* c = findConfiguration(doc_->design(), name);
+    if (!part || !c || !c->isStageActive(doc_->component({r.path.front()})->name()))
+        return false;
+    const bool stage = r.stage && r.path.front() > 0;
+    if (!stage && part->type() != ComponentType::BoosterSet)
+        return false;
+    const SeparationRule wanted{static_cast<SeparationEvent>(separationEvent), delay_s};
+    const SeparationRule now = stage ? separationRule(static_cast<const Stage&>(*part), name)
+                                     : separationRule(static_cast<const BoosterSet&>(*part), name);
+    if (now == wanted)
+        return false;
+    const SeparationRule own = stage ? separationRule(static_cast<const Stage&>(*part), std::string())
+                                     : separationRule(static_cast<const BoosterSet&>(*part), std::string());
+    refuse({});
+    const ComponentPath path = r.path;
+    return editConfigurations(doc_,
+                              tr("Separation of %1 in %2").arg(QString::fromStdString(part->name()),
+                                                                QString::fromStdString(name)),
+                              [&](Design& d) {
+                                  Component* p = componentAt(*d.rocket, path);
+                                  auto* rules = !p ? nullptr
+                                                : stage ? &static_cast<Stage*>(p)->configurationSeparations
+                                                        : &static_cast<BoosterSet*>(p)->configurationSeparations;
+                                  if (!rules)
+                                      return false;
+                                  if (wanted == own)
+                                      rules->erase(name);  // the part's own rule: as built
+                                  else
+                                      (*rules)[name] = wanted;
+                                  return true;
+                              });
 }
 
 void MotorConfigurationsDialog::chooseMotor(int row)

@@ -6,7 +6,9 @@
 // in it) and every pod and booster set that holds a motor mount. A mount's motor in the
 // configuration is chosen from the motor library filtered to its bore (MotorBrowser), made
 // empty, or left "as built" (no entry: the mount's own motor); its ejection delay, plugging and,
-// for a stage, ignition event and delay follow. The aft-most stage that flies burns the
+// for a stage, ignition event and delay follow; last, how each stage below the uppermost and each
+// booster set separates in it (Stage / BoosterSet::configurationSeparations: event and delay, "as
+// built" while it equals the part's own). The aft-most stage that flies burns the
 // simulation's motor (Motor menu / Simulations tab), so its row says so and holds no entry.
 // Every edit is one undo step (SetConfigurationsCommand); rename and remove go through core's
 // renameConfiguration / removeConfiguration, which reach every mount and simulation.
@@ -35,7 +37,7 @@ public:
     static MotorConfigurationsDialog* showFor(DesignDocument* doc, QWidget* parent);
 
     enum Column { MountCol = 0, FliesCol, MotorCol, DelayCol, PluggedCol, IgnitionCol, IgnitionDelayCol,
-                  ColumnCount };
+                  SeparationCol, SeparationDelayCol, ColumnCount };
     QListWidget* list() const { return list_; }
     QTableWidget* mountTable() const { return table_; }
     // Why the last edit was refused (a name taken or empty, every stage switched off); empty if
@@ -64,6 +66,9 @@ public:
     bool setDelay(int row, double delay_s);
     bool setPlugged(int row, bool plugged);
     bool setIgnition(int row, int ignitionEvent, double delay_s);  // IgnitionEvent as int
+    // How the row's stage (not the uppermost) or booster set separates in the selected
+    // configuration (SeparationEvent as int), one undo step; the part's own rule removes the entry.
+    bool setSeparation(int row, int separationEvent, double delay_s);
 
 private:
     struct Row {
@@ -76,6 +81,7 @@ private:
     void refresh();
     void refreshTable();
     void fillRow(int r);
+    void fillSeparation(int r, bool flies);
     void chooseMotor(int row);
     void askName(const QString& title, bool duplicate);
     // The state a row's edit starts from: the mount's entry, or its own motor as built.

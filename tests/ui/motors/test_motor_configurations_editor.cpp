@@ -210,6 +210,57 @@ private slots:
         QVERIFY(entriesOf(doc, 0).at("Sustainer only").empty());
     }
 
+    void separationPerConfiguration()
+    {
+        // The booster's separation in a configuration: an entry on the stage, one undo step; its
+        // own rule (as built) removes the entry; configuredDesign flies it. The uppermost stage
+        // does not separate: no editor there.
+        DesignDocument doc;
+        openTwoStage(doc);
+        MotorConfigurationsDialog dialog(&doc);
+        QVERIFY(dialog.addConfiguration("Late separation"));
+        const int sustainer = dialog.rowOf({0}), booster = dialog.rowOf({1});
+        const QTableWidget* t = dialog.mountTable();
+        QVERIFY(!t->cellWidget(sustainer, MotorConfigurationsDialog::SeparationCol));
+        QVERIFY(!dialog.setSeparation(sustainer, static_cast<int>(SeparationEvent::Burnout), 1));
+        auto* event = qobject_cast<QComboBox*>(t->cellWidget(booster, MotorConfigurationsDialog::SeparationCol));
+        QVERIFY(event);
+        auto stage = [&doc]() -> const Stage& { return static_cast<const Stage&>(*doc.rocket().child(1)); };
+        const SeparationEvent own = stage().separationEvent();
+        const double ownDelay = stage().separationDelay_s();
+        QCOMPARE(event->currentIndex(), static_cast<int>(own));
+        const SeparationEvent other = own == SeparationEvent::Burnout ? SeparationEvent::Ejection : SeparationEvent::Burnout;
+
+        const int steps = doc.undoStack()->count();
+        QVERIFY(dialog.setSeparation(booster, static_cast<int>(other), ownDelay + 1.5));
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        QCOMPARE(stage().configurationSeparations.size(), size_t(1));
+        const SeparationRule set = stage().configurationSeparations.at("Late separation");
+        QVERIFY(set.event == other);
+        QCOMPARE(set.delay_s, ownDelay + 1.5);
+        QVERIFY(stage().separationEvent() == own);  // the stage's own rule is untouched
+        event = qobject_cast<QComboBox*>(t->cellWidget(booster, MotorConfigurationsDialog::SeparationCol));
+        QCOMPARE(event->currentIndex(), static_cast<int>(other));
+        // The flown design separates by it.
+        Design flown = doc.design();
+        flown.configuration = "Late separation";
+        const Design c = configuredDesign(flown);
+        const auto& flownBooster = static_cast<const Stage&>(*c.rocket->child(1));
+        QVERIFY(flownBooster.separationEvent() == other);
+        QCOMPARE(flownBooster.separationDelay_s(), ownDelay + 1.5);
+        // Choosing it again changes nothing; the own rule is "as built": no entry.
+        QVERIFY(!dialog.setSeparation(booster, static_cast<int>(other), ownDelay + 1.5));
+        QVERIFY(dialog.setSeparation(booster, static_cast<int>(own), ownDelay));
+        QVERIFY(stage().configurationSeparations.empty());
+        doc.undoStack()->undo();
+        QCOMPARE(stage().configurationSeparations.at("Late separation"), set);
+        doc.undoStack()->undo();
+        QVERIFY(stage().configurationSeparations.empty());
+        // A stage that does not fly takes none.
+        QVERIFY(dialog.setFlies(booster, false));
+        QVERIFY(!dialog.setSeparation(booster, static_cast<int>(other), 0));
+    }
+
     void renamingAStageKeepsItSwitchedOff()
     {
         DesignDocument doc;
