@@ -77,7 +77,7 @@ AeroCoefficients AeroModel::evaluate(const FlightCondition& c) const
     auto at = [&](int col) { return r0[col] + t * (r1[col] - r0[col]); };
 
     // --- normal force and CP: bodies (linear + lift) and fins (eq. 3.19, 3.26, 3.29) ---
-    const double sa = std::sin(alpha);
+    const double sa = c.sinAlpha >= 0 && c.sinAlpha <= 1 ? c.sinAlpha : std::sin(alpha);
     const double sa2 = sa * sa;
     const double as = std::clamp(std::min(alpha, M_PI - alpha), 0.0, kFinStallAngle_rad);
     double cn = buildUp_.bodyCnAlpha() * sa + buildUp_.bodyLift() * sa2;

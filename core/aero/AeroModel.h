@@ -12,6 +12,7 @@
 #include "aero/AeroBuildUp.h"
 #include "model/Assembly.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ namespace loft {
 struct FlightCondition {
     double mach = 0;            // free-stream Mach
     double alpha_rad = 0;       // total angle of attack, 0..pi
+    // sin(alpha_rad) when the caller has it without the angle's round trip (the 6-DOF flight: the
+    // cross flow's share of the airspeed, |v_perp| / V); outside [0, 1] or NaN (the default):
+    // evaluate takes std::sin(alpha_rad).
+    double sinAlpha = std::numeric_limits<double>::quiet_NaN();
     double speed_mps = 0;       // airspeed (Reynolds number for friction, damping rates)
     double kinematicViscosity = 1.46e-5; // m^2/s
     bool motorBurning = false;  // exhaust fills the base: base area minus the nozzle area

@@ -212,9 +212,17 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
     FlightDiagnostics& dg = d ? *d : scratch_;  // every field the 6-DOF sets is set below
     dg.cp_m = m.cg_m;
     if (V > 1e-3) {
-        const double cosA = std::clamp(axis.dot(vRel) / V, -1.0, 1.0);
+        const double vAxial = axis.dot(vRel);
+        const double cosA = std::clamp(vAxial / V, -1.0, 1.0);
+        // The cross flow: the airspeed's part across the axis. Its share of V is sin(alpha),
+        // exactly as the angle's sine and better conditioned near alpha = 0 than sin(acos(cos
+        // alpha)); the angle itself (acos) is still needed by the fins' stall limit, the axial
+        // drag factor and the diagnostics (tumble check).
+        const Vec3 cross = vRel - vAxial * axis;
+        const double crossNorm = cross.norm();
         FlightCondition fc;
         fc.alpha_rad = std::acos(cosA);
+        fc.sinAlpha = std::min(crossNorm / V, 1.0);
         fc.speed_mps = V;
         fc.mach = V / air.speedOfSound_mps;
         fc.kinematicViscosity = air.kinematicViscosity();
@@ -230,8 +238,6 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         // The cross flow's direction in the body frame (the quaternion rolls the fins with the
         // body), from the body's y axis towards z as the fins' angles are; only for rockets with
         // sets of 1 or 2 fins, whose normal force depends on it. Its sense does not count (eq. 3.52).
-        const Vec3 cross = vRel - vRel.dot(axis) * axis;
-        const double crossNorm = cross.norm();
         if (s_.aero->hasRollDependentFins() && crossNorm > 1e-9 * V)
             fc.crossFlowAngle_rad = std::atan2(cross.dot(R.col(2)), cross.dot(R.col(1)));
         const AeroCoefficients ac = s_.aero->evaluate(fc);

@@ -64,6 +64,38 @@ private slots:
         LOFT_COMPARE_REL(m.evaluate(a).cd0, m.evaluate(b).cd0, 1e-12);
     }
 
+    // A caller's sin(alpha) (FlightCondition::sinAlpha, the flight's |v_perp| / V) is the sine
+    // evaluate would take: the same coefficients to rounding; outside [0, 1] or NaN it is ignored.
+    // The normal force is C_N,alpha sin(alpha) + lift sin^2(alpha) plus the fins: a wrong sine
+    // shows in C_N at once.
+    void givenSineOfAlpha()
+    {
+        const AeroModel m(handRocket());
+        for (double alpha : {0.0, 1e-6, 0.05, 0.3, M_PI / 2, 2.5, M_PI}) {
+            FlightCondition own, given;
+            own.mach = given.mach = 0.6;
+            own.speed_mps = given.speed_mps = 200;
+            own.alpha_rad = given.alpha_rad = alpha;
+            given.sinAlpha = std::sin(alpha);
+            const AeroCoefficients a = m.evaluate(own), b = m.evaluate(given);
+            QCOMPARE(b.cn, a.cn);
+            QCOMPARE(b.cp_m, a.cp_m);
+            QCOMPARE(b.ca, a.ca);
+            for (double bad : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+                given.sinAlpha = bad;
+                QCOMPARE(m.evaluate(given).cn, a.cn);
+            }
+        }
+        // And it is used: half the sine at 0.3 rad gives another normal force.
+        FlightCondition c;
+        c.mach = 0.6;
+        c.speed_mps = 200;
+        c.alpha_rad = 0.3;
+        const double cn = m.evaluate(c).cn;
+        c.sinAlpha = 0.5 * std::sin(0.3);
+        QVERIFY(std::abs(m.evaluate(c).cn / cn - 1) > 0.1);
+    }
+
     // Between table rows evaluate() interpolates linearly; against the direct build-up the error
     // stays small (0.005 Mach steps).
     void tableMatchesDirectBuildUp()
