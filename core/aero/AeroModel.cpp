@@ -48,8 +48,7 @@ AeroModel::AeroModel(const RocketGeometry& g, double nozzleRadius)
     for (const FinAero& f : fins)
         hasRollDependent_ = hasRollDependent_ || f.rollDependent();
     for (const auto& fg : buildUp_.frictionGroups())
-        rough_.push_back({fg.area, friction::roughLimit(fg.roughnessRatio),
-                          friction::roughCriticalRe(fg.roughnessRatio)});
+        rough_.push_back({fg.area, friction::roughSurface(fg.roughnessRatio)});
     if (buildUp_.bodyLift() > 0)
         liftCentroid_ = buildUp_.bodyLiftMoment() / buildUp_.bodyLift();
     else
@@ -123,11 +122,12 @@ AeroCoefficients AeroModel::evaluate(const FlightCondition& c) const
 
     // --- drag (techdoc 3.4) ---
     const double re = speed * geometry_.length_m / nu;
-    const double smoothCf = friction::smoothIncompressible(re);
+    const double lnRe = std::log(re);  // once: the turbulent Re^0.2 and every surface's rough blend
+    const double smoothCf = friction::smoothIncompressible(re, lnRe);
     const double fs = at(FrictionSmooth), fr = at(FrictionRough);
     double cdf = 0;
     for (const auto& g : rough_)
-        cdf += g.area * friction::coefficientFast(smoothCf, re, fs, fr, g.roughCf, g.roughCritRe);
+        cdf += g.area * friction::coefficientFast(smoothCf, re, lnRe, fs, fr, g.surface);
     const double basePerArea = buildUp_.baseDragPerArea(mach);
     const double baseArea = c.motorBurning ? std::max(0.0, buildUp_.baseArea_m2() - nozzleArea_)
                                            : buildUp_.baseArea_m2();

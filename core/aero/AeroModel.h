@@ -10,6 +10,7 @@
 // (<= 0) -> mach x 340.29 m/s, a missing viscosity (<= 0) -> 1.46e-5 m^2/s, a missing CG (< 0)
 // -> half the body length.
 #include "aero/AeroBuildUp.h"
+#include "aero/SkinFriction.h"
 #include "model/Assembly.h"
 
 #include <limits>
@@ -88,7 +89,8 @@ private:
     double liftCentroid_ = 0;
     bool hasRollDependent_ = false;
     struct RoughGroup {
-        double area, roughCf, roughCritRe;
+        double area;
+        friction::RoughSurface surface;
     };
     std::vector<RoughGroup> rough_;
 };

@@ -12,14 +12,16 @@ double laminar(double re)
     return 1.328 / std::sqrt(re);  // Blasius flat plate
 }
 
-double transitional(double re)
+double transitional(double re) { return transitional(re, std::log(re)); }
+
+double transitional(double re, double lnRe)
 {
     // Prandtl-Schlichting form: turbulent 1/5-power law minus the laminar run up to Rc. The
     // constant is evaluated at the critical Reynolds number (seed-errata 10: BIRD used Re).
     static const double rc = kLaminarTransitionRe;
     static const double atRc = 0.074 / std::pow(rc, 0.2) - 1.328 / std::sqrt(rc);
     // Re^0.2 as exp(0.2 ln Re): the same to a few ulps at a third of pow's cost (hot path).
-    return 0.074 / std::exp(0.2 * std::log(re)) - (rc / re) * atRc;
+    return 0.074 / std::exp(0.2 * lnRe) - (rc / re) * atRc;
 }
 
 double roughCriticalRe(double ratio)
@@ -38,9 +40,15 @@ double roughLimit(double ratio)
 
 double smoothIncompressible(double re)
 {
+    // ln Re only where the transitional branch reads it (a NaN Re goes to the laminar value).
+    return smoothIncompressible(re, re >= kLaminarTransitionRe ? std::log(re) : 0.0);
+}
+
+double smoothIncompressible(double re, double lnRe)
+{
     if (!(re >= kMinimumRe))
         re = kMinimumRe;  // techdoc 3.4.2: below Re 1e4 use the value at 1e4
-    return re < kLaminarTransitionRe ? laminar(re) : transitional(re);
+    return re < kLaminarTransitionRe ? laminar(re) : transitional(re, lnRe);
 }
 
 double smoothCompressibility(double mach)
@@ -61,25 +69,37 @@ double roughCompressibility(double mach)
     return aeromath::blend(mach, 0.9, 1.1, sub, sup);
 }
 
-double coefficientFast(double smoothCf, double re, double fs, double fr, double roughCf,
-                       double roughCritRe)
+RoughSurface roughSurface(double ratio)
+{
+    RoughSurface r;
+    r.cf = roughLimit(ratio);
+    r.criticalRe = roughCriticalRe(ratio);
+    r.lnBlendStart = std::log(0.5 * r.criticalRe);  // +inf without a rough limit
+    return r;
+}
+
+double coefficientFast(double smoothCf, double re, double lnRe, double fs, double fr,
+                       const RoughSurface& rough)
 {
     const double smooth = smoothCf * fs;
-    if (!(roughCf > 0) || !(re > 0.5 * roughCritRe))
+    if (!(rough.cf > 0) || !(re > 0.5 * rough.criticalRe))
         return smooth;
     // Above Rcrit the roughness elements stick out of the laminar sublayer and C_f no longer
     // depends on Re; the compressible rough value is not used below the smooth one (techdoc 3.4.2).
-    const double rough = std::max(roughCf * fr, smooth);
-    const double w = aeromath::smoothstep(std::log(re / (0.5 * roughCritRe)) / std::log(2.0));
-    return smooth + w * (rough - smooth);
+    // The blend's weight is smoothstep in log2(Re / (Rcrit / 2)), from the logarithms at hand.
+    constexpr double kInvLn2 = 1.4426950408889634;  // 1 / ln 2
+    const double roughCf = std::max(rough.cf * fr, smooth);
+    const double w = aeromath::smoothstep((lnRe - rough.lnBlendStart) * kInvLn2);
+    return smooth + w * (roughCf - smooth);
 }
 
 double coefficient(double re, double mach, double ratio)
 {
     if (!(re >= kMinimumRe))
         re = kMinimumRe;
-    return coefficientFast(smoothIncompressible(re), re, smoothCompressibility(mach),
-                           roughCompressibility(mach), roughLimit(ratio), roughCriticalRe(ratio));
+    const double lnRe = std::log(re);
+    return coefficientFast(smoothIncompressible(re, lnRe), re, lnRe, smoothCompressibility(mach),
+                           roughCompressibility(mach), roughSurface(ratio));
 }
 
 } // namespace loft::friction

@@ -19,6 +19,8 @@
 // those bands every value is the published formula exactly.
 // Inputs are clamped: Re < 0 or NaN -> 1e4, M < 0 -> 0, Rs/L <= 0 -> no rough limit.
 
+#include <limits>
+
 namespace loft::friction {
 
 constexpr double kLaminarTransitionRe = 5e5;  // Rc, Barrowman's critical Reynolds number
@@ -29,14 +31,27 @@ double transitional(double re);                      // with Rc = 5e5
 double roughCriticalRe(double roughnessRatio);       // 51 (Rs/L)^-1.039; +inf for Rs/L <= 0
 double roughLimit(double roughnessRatio);            // 0.032 (Rs/L)^0.2; 0 for Rs/L <= 0
 double smoothIncompressible(double re);              // laminar / transitional branches
+// The same two with ln Re given (lnRe = ln(re), of the re passed; the hot path takes it once for
+// the turbulent Re^0.2 and the roughness blend).
+double transitional(double re, double lnRe);
+double smoothIncompressible(double re, double lnRe);
 double smoothCompressibility(double mach);           // factor on the smooth (turbulent) value
 double roughCompressibility(double mach);            // factor on the rough-limited value
 
 // The full coefficient. `roughnessRatio` = Rs / L.
 double coefficient(double re, double mach, double roughnessRatio);
 
-// The same with the Mach factors and the rough constants already known (hot path).
-double coefficientFast(double smoothCfAtRe, double re, double smoothFactor, double roughFactor,
-                       double roughCf, double roughCritRe);
+// The rough-limit constants of one surface, computed once per surface.
+struct RoughSurface {
+    double cf = 0;          // roughLimit(Rs/L)
+    double criticalRe = std::numeric_limits<double>::infinity();    // roughCriticalRe(Rs/L)
+    double lnBlendStart = std::numeric_limits<double>::infinity();  // ln(criticalRe / 2): the blend's start
+};
+RoughSurface roughSurface(double roughnessRatio);
+
+// The same with the Mach factors, the rough constants and ln Re (lnRe = ln(re)) already known
+// (hot path): no logarithm of its own.
+double coefficientFast(double smoothCfAtRe, double re, double lnRe, double smoothFactor,
+                       double roughFactor, const RoughSurface& rough);
 
 } // namespace loft::friction

@@ -65,6 +65,26 @@ private slots:
         LOFT_COMPARE_REL(friction::coefficient(1e8, 0, 0), transitionalByHand(1e8), 1e-12);
     }
 
+    // Inside the join the weight is smoothstep(log2(Re / (Rcrit / 2))) (SkinFriction.h): at
+    // Re = Rcrit / sqrt(2) it is 1/2, at Re = 2^0.25 Rcrit / 2 it is 3/16 - 2/64 = 5/32, between the
+    // smooth law and the rough limit (Mach 0: no compressibility factor).
+    void roughBlendWeights()
+    {
+        const double ratio = 60e-6 / 1.5;
+        const double rcrit = 51 * std::pow(ratio, -1.039), rough = 0.032 * std::pow(ratio, 0.2);
+        const double reHalf = rcrit / std::sqrt(2.0), reQuarter = 0.5 * rcrit * std::pow(2.0, 0.25);
+        const double half = transitionalByHand(reHalf) + 0.5 * (rough - transitionalByHand(reHalf));
+        const double quarter = transitionalByHand(reQuarter) + 5.0 / 32 * (rough - transitionalByHand(reQuarter));
+        LOFT_COMPARE_REL(friction::coefficient(reHalf, 0, ratio), half, 1e-12);
+        LOFT_COMPARE_REL(friction::coefficient(reQuarter, 0, ratio), quarter, 1e-12);
+        // The hot path's form (ln Re and the surface's constants given) is the same function.
+        const friction::RoughSurface surface = friction::roughSurface(ratio);
+        const double lnRe = std::log(reQuarter);
+        LOFT_COMPARE_REL(friction::coefficientFast(friction::smoothIncompressible(reQuarter, lnRe), reQuarter,
+                                                   lnRe, 1.0, 1.0, surface),
+                         quarter, 1e-12);
+    }
+
     // The step up to the rough value is spread over Rcrit/2..Rcrit: no jump in Re.
     void continuousInReynolds()
     {
