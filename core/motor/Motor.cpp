@@ -10,7 +10,8 @@ namespace loft {
 
 namespace {
 
-// Index k of the segment [time[k], time[k+1]] holding t, for time[0] <= t <= time.back().
+// Index k of the segment [time[k], time[k+1]] holding t, for time[0] <= t <= time.back():
+// the last k with time[k] <= t, at most time.size() - 2.
 std::size_t segmentOf(const std::vector<double>& time, double t)
 {
     auto it = std::upper_bound(time.begin(), time.end(), t);
@@ -19,8 +20,28 @@ std::size_t segmentOf(const std::vector<double>& time, double t)
     return std::min(k, time.size() - 2);
 }
 
+// segmentOf(time, t), trying *hint and its neighbours first and writing the result to it
+// (nullptr: no hint). With strictly increasing times, time[k] <= t < time[k + 1] holds for
+// exactly one k, and that k is segmentOf's: a hinted answer is the same index, hence the same
+// bits of everything computed from it. Anything else (t at or past the last point, before the
+// first, NaN, a stale hint) goes to the search.
+std::size_t segmentOf(const std::vector<double>& time, double t, std::size_t* hint)
+{
+    if (hint) {
+        const std::size_t n = time.size();
+        for (std::size_t k : {*hint, *hint + 1, *hint - 1})  // *hint - 1 wraps to SIZE_MAX at 0: refused
+            if (n >= 2 && k <= n - 2 && time[k] <= t && t < time[k + 1])
+                return *hint = k;
+    }
+    const std::size_t k = segmentOf(time, t);
+    if (hint)
+        *hint = k;
+    return k;
+}
+
 // Linear interpolation of `values` (one per time point) at t, clamped to the end values.
-double interpolate(const std::vector<double>& time, const std::vector<double>& values, double t)
+double interpolate(const std::vector<double>& time, const std::vector<double>& values, double t,
+                   std::size_t* hint = nullptr)
 {
     if (values.empty())
         return 0;
@@ -28,11 +49,15 @@ double interpolate(const std::vector<double>& time, const std::vector<double>& v
         return values.front();
     if (t >= time.back())
         return values.back();
-    const std::size_t k = segmentOf(time, t);
+    const std::size_t k = segmentOf(time, t, hint);
     const double span = time[k + 1] - time[k];
     const double w = span > 0 ? (t - time[k]) / span : 0;
     return values[k] + w * (values[k + 1] - values[k]);
 }
+
+// The hint's segment fields, or none.
+std::size_t* segmentHint(MotorCurveHint* h) { return h ? &h->segment : nullptr; }
+std::size_t* detailHint(MotorCurveHint* h) { return h ? &h->detailSegment : nullptr; }
 
 std::string pointText(std::size_t i, double t)
 {
@@ -43,12 +68,18 @@ std::string pointText(std::size_t i, double t)
 
 } // namespace
 
-double Motor::thrust(double t) const
+double Motor::thrust(double t) const { return thrustAt(t, nullptr); }
+double Motor::thrust(double t, MotorCurveHint& hint) const { return thrustAt(t, &hint); }
+MotorMassState Motor::massState(double t) const { return massStateAt(t, nullptr); }
+MotorMassState Motor::massState(double t, MotorCurveHint& hint) const { return massStateAt(t, &hint); }
+double Motor::impulse_ns(double t) const { return impulseAt(t, nullptr); }
+
+double Motor::thrustAt(double t, MotorCurveHint* hint) const
 {
     if (time_s.size() < 2 || thrust_n.size() != time_s.size() || !(t >= time_s.front())
         || t > time_s.back())
         return 0;
-    return interpolate(time_s, thrust_n, t);
+    return interpolate(time_s, thrust_n, t, segmentHint(hint));
 }
 
 double Motor::cumulativeAt(std::size_t i) const
@@ -68,35 +99,35 @@ double Motor::totalImpulseValue() const
     return finalized() ? totalImpulse_ : cumulativeAt(time_s.size() - 1);
 }
 
-double Motor::impulse_ns(double t) const
+double Motor::impulseAt(double t, MotorCurveHint* hint) const
 {
     if (time_s.size() < 2 || thrust_n.size() != time_s.size() || !(t > time_s.front()))
         return 0;
     if (t >= time_s.back())
         return totalImpulseValue();
     // Exact integral of the linear segment from its start to t (trapezoid with F(t)).
-    const std::size_t k = segmentOf(time_s, t);
-    return cumulativeAt(k) + 0.5 * (t - time_s[k]) * (thrust_n[k] + thrust(t));
+    const std::size_t k = segmentOf(time_s, t, segmentHint(hint));
+    return cumulativeAt(k) + 0.5 * (t - time_s[k]) * (thrust_n[k] + thrustAt(t, hint));
 }
 
-double Motor::propellantLeft(const MotorDetail& d, double t) const
+double Motor::propellantLeft(const MotorDetail& d, double t, MotorCurveHint* hint) const
 {
     if (!d.curveTime_s.empty())
-        return interpolate(d.curveTime_s, d.curveMass_kg, t);
+        return interpolate(d.curveTime_s, d.curveMass_kg, t, detailHint(hint));
     if (!mass_kg.empty() && mass_kg.size() == time_s.size()) {
         // The file's per-point masses give the shape of the burn, scaled to the propellant.
         const double span = mass_kg.front() - mass_kg.back();
-        return span > 0 ? d.propellantMass_kg * (interpolate(time_s, mass_kg, t) - mass_kg.back()) / span
+        return span > 0 ? d.propellantMass_kg * (interpolate(time_s, mass_kg, t, segmentHint(hint)) - mass_kg.back()) / span
                         : d.propellantMass_kg;
     }
     const double itot = totalImpulseValue();
-    const double burnt = itot > 0 ? std::clamp(impulse_ns(t) / itot, 0.0, 1.0) : 0.0;
+    const double burnt = itot > 0 ? std::clamp(impulseAt(t, hint) / itot, 0.0, 1.0) : 0.0;
     return d.propellantMass_kg * (1 - burnt);
 }
 
-MotorMassState Motor::detailedMassState(const MotorDetail& d, double t) const
+MotorMassState Motor::detailedMassState(const MotorDetail& d, double t, MotorCurveHint* hint) const
 {
-    const double p = std::max(0.0, propellantLeft(d, t));
+    const double p = std::max(0.0, propellantLeft(d, t, hint));
     const double r = 0.5 * diameter_m;
     // Solid cylinder of the motor's size for a part whose inertia is not given (see Motor.h).
     auto cylinder = [&](double m, double* ixx, double* iyy) {
@@ -124,22 +155,22 @@ MotorMassState Motor::detailedMassState(const MotorDetail& d, double t) const
     return s;
 }
 
-MotorMassState Motor::massState(double t) const
+MotorMassState Motor::massStateAt(double t, MotorCurveHint* hint) const
 {
     MotorMassState s;
     const double burn = burnTime_s();
     const double tc = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, burn);
     if (detail)
-        return detailedMassState(*detail, tc);
+        return detailedMassState(*detail, tc, hint);
     if (!mass_kg.empty() && mass_kg.size() == time_s.size()) {
-        s.mass_kg = interpolate(time_s, mass_kg, tc);
+        s.mass_kg = interpolate(time_s, mass_kg, tc, segmentHint(hint));
     } else {
         const double itot = totalImpulseValue();
-        const double burnt = itot > 0 ? std::clamp(impulse_ns(tc) / itot, 0.0, 1.0) : 0.0;
+        const double burnt = itot > 0 ? std::clamp(impulseAt(tc, hint) / itot, 0.0, 1.0) : 0.0;
         const double casing = std::max(totalMass_kg - propellantMass_kg, 0.0);
         s.mass_kg = casing + propellantMass_kg * (1 - burnt);
     }
-    s.cg_m = (!cg_m.empty() && cg_m.size() == time_s.size()) ? interpolate(time_s, cg_m, tc)
+    s.cg_m = (!cg_m.empty() && cg_m.size() == time_s.size()) ? interpolate(time_s, cg_m, tc, segmentHint(hint))
                                                              : 0.5 * length_m;
     // Solid cylinder of the motor's outer size holding the current mass (see Motor.h).
     const double r = 0.5 * diameter_m;
@@ -157,7 +188,7 @@ double Motor::massFlow_kgps(double t) const
         // linear; the step is far below any curve's point spacing).
         const double h = 1e-6 * std::max(burnTime_s(), 1e-3);
         const double a = std::max(0.0, t - h), b = std::min(burnTime_s(), t + h);
-        return b > a ? std::max(0.0, (propellantLeft(*detail, a) - propellantLeft(*detail, b)) / (b - a)) : 0.0;
+        return b > a ? std::max(0.0, (propellantLeft(*detail, a, nullptr) - propellantLeft(*detail, b, nullptr)) / (b - a)) : 0.0;
     }
     if (!mass_kg.empty() && mass_kg.size() == time_s.size()) {
         const std::size_t k = segmentOf(time_s, t);

@@ -31,12 +31,25 @@
 #include "motor/MotorDetail.h"
 #include "util/InputError.h"
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace loft {
+
+// Where the last lookup of one flight found its time on the motor's curves: the segment of
+// time_s and that of the detail's propellant-mass curve. Only a starting guess: a query given a
+// hint returns the same bits as one without (the segment found is the same, checked before it is
+// used), and writes the segment it found back. It belongs to the caller (one per motor per
+// flight), never to the Motor, which the threads of a Monte Carlo share: thread-safe by
+// construction. A flight's times move a little between evaluations (Dormand-Prince's stages go
+// forward and back within a step), so the guess or its neighbour nearly always holds.
+struct MotorCurveHint {
+    std::size_t segment = 0;        // in time_s
+    std::size_t detailSegment = 0;  // in detail->curveTime_s
+};
 
 struct MotorMassState {
     double mass_kg = 0;
@@ -76,6 +89,10 @@ public:
     double burnTime_s() const;                     // time of the last point (burnout)
     std::string impulseClass() const;              // "A".."O" (and beyond), "1/2A", "1/4A", "1/8A"
     std::string id() const;                        // "Manufacturer:Designation"
+    // thrust(t) and massState(t), the same bits, with the curve segment searched from `hint`
+    // first (see MotorCurveHint; the flight's hot path).
+    double thrust(double t, MotorCurveHint& hint) const;
+    MotorMassState massState(double t, MotorCurveHint& hint) const;
 
     // Validates the contract above (throws InputError naming sourceFile and the field), inserts
     // the (0, 0) point if the curve starts after t = 0 and precomputes the cumulative impulse.
@@ -89,8 +106,12 @@ private:
     bool finalized() const { return cumulativeImpulse_.size() == time_s.size() && !time_s.empty(); }
     double cumulativeAt(std::size_t i) const;
     double totalImpulseValue() const;
-    double propellantLeft(const MotorDetail& d, double t) const;  // t clamped to the burn
-    MotorMassState detailedMassState(const MotorDetail& d, double t) const;
+    // The queries with an optional hint (nullptr: none); the public ones call these.
+    double thrustAt(double t, MotorCurveHint* hint) const;
+    double impulseAt(double t, MotorCurveHint* hint) const;
+    MotorMassState massStateAt(double t, MotorCurveHint* hint) const;
+    double propellantLeft(const MotorDetail& d, double t, MotorCurveHint* hint) const;  // t clamped to the burn
+    MotorMassState detailedMassState(const MotorDetail& d, double t, MotorCurveHint* hint) const;
 };
 
 // The listed ejection delay to pick for a flight whose optimum delay (burnout to apogee) is

@@ -19,7 +19,8 @@ Eigen::Quaterniond orientation(const FlightState& y)
 } // namespace
 
 FlightDynamics::FlightDynamics(const FlightSetup& setup)
-    : s_(setup), altitudeTable_(setup.atmosphere, setup.wind, setup.siteElevation_m)
+    : s_(setup), curveHints_(setup.motors.size()),
+      altitudeTable_(setup.atmosphere, setup.wind, setup.siteElevation_m)
 {
     const double i = setup.railInclination_rad, az = setup.railAzimuth_rad;
     rail_ = Vec3(std::sin(i) * std::sin(az), std::sin(i) * std::cos(az), std::cos(i));
@@ -39,7 +40,7 @@ FlightDynamics::FlightDynamics(const FlightSetup& setup)
 
 FlightSetup::Thrust FlightDynamics::thrustAt(double t) const
 {
-    return t > thrustEnd_ ? FlightSetup::Thrust{} : s_.thrustAndMoment(t);
+    return t > thrustEnd_ ? FlightSetup::Thrust{} : s_.thrustAndMoment(t, curveHints_.data());
 }
 
 MassProperties FlightDynamics::massAt(double t) const
@@ -47,7 +48,7 @@ MassProperties FlightDynamics::massAt(double t) const
     // Past every burnout nothing changes (the clamp in Motor::massState).
     if (t >= spentTime_)
         return spentMass_;
-    return s_.massAt(t);
+    return s_.massAt(t, curveHints_.data());
 }
 
 double FlightDynamics::gravityAt(double altitudeMsl_m) const

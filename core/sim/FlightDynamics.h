@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include <limits>
+#include <vector>
 
 namespace loft {
 
@@ -103,6 +104,9 @@ private:
     mutable double dampingCg_ = std::numeric_limits<double>::quiet_NaN();  // CG of dampingFactor_ (NaN: none yet)
     mutable double dampingFactor_ = 0;   // AeroModel::pitchDampingFactor(dampingCg_)
     mutable TimeTerms timeTerms_;  // of the last time asked (one flight, one thread)
+    // Where each motor's curve was last read (setup.motors[i]'s), for the burn's mass and thrust:
+    // per flight, never in the Motor, which a Monte Carlo's threads share (motor/Motor.h).
+    mutable std::vector<MotorCurveHint> curveHints_;
     mutable FlightDiagnostics scratch_;  // freeDerivative's diagnostics when the caller wants none
     mutable AltitudeTable altitudeTable_;  // fills itself as the flight climbs (one flight, one thread)
 };

@@ -12,21 +12,23 @@
 
 namespace loft {
 
-double FlightSetup::copyThrust(const MountedMotor& m, double t) const
+double FlightSetup::copyThrust(const MountedMotor& m, double t, MotorCurveHint* hint) const
 {
     if (!(t >= m.ignition_s))
         return 0.0;
     const double s = perturbation.burnTimeScale;
-    return perturbation.thrustScale / s * m.motor.thrust((t - m.ignition_s) / s);
+    const double tm = (t - m.ignition_s) / s;
+    return perturbation.thrustScale / s * (hint ? m.motor.thrust(tm, *hint) : m.motor.thrust(tm));
 }
 
-FlightSetup::Thrust FlightSetup::thrustAndMoment(double t) const
+FlightSetup::Thrust FlightSetup::thrustAndMoment(double t, MotorCurveHint* hints) const
 {
     Thrust out;
-    for (const MountedMotor& m : motors) {
+    for (size_t i = 0; i < motors.size(); ++i) {
+        const MountedMotor& m = motors[i];
         if (!(t >= m.ignition_s))
             continue;
-        const double f = copyThrust(m, t);
+        const double f = copyThrust(m, t, hints ? &hints[i] : nullptr);
         out.force_n += m.copies() * f;
         // (y, z) components of the body-frame moment of the copies' equal thrusts at their lever
         out.moment.y_m += m.lever.z_m * f;
@@ -35,13 +37,16 @@ FlightSetup::Thrust FlightSetup::thrustAndMoment(double t) const
     return out;
 }
 
-MassProperties FlightSetup::massAt(double t) const
+MassProperties FlightSetup::massAt(double t, MotorCurveHint* hints) const
 {
     MassProperties mass = dry;
-    for (const MountedMotor& m : motors)
+    for (size_t i = 0; i < motors.size(); ++i) {
+        const MountedMotor& m = motors[i];
         mass += copiesAt(motorMassAboutNose(m.motor, m.foreX_m,
-                                            t > m.ignition_s ? (t - m.ignition_s) / perturbation.burnTimeScale : 0.0),
+                                            t > m.ignition_s ? (t - m.ignition_s) / perturbation.burnTimeScale : 0.0,
+                                            hints ? &hints[i] : nullptr),
                          m.instances);
+    }
     return mass;
 }
 

@@ -123,13 +123,16 @@ struct FlightSetup {
         double force_n = 0;
         LateralOffset moment;
     };
-    Thrust thrustAndMoment(double t) const;
+    // `hints`, in this and massAt: null, or one MotorCurveHint per motor (hints[i] for
+    // motors[i]) that the caller keeps for one flight (FlightDynamics): the same bits, each
+    // curve searched from where the last time was found (motor/Motor.h).
+    Thrust thrustAndMoment(double t, MotorCurveHint* hints = nullptr) const;
     // The thrust of one copy of motor m at time t, N: the curve at the motor's own time
     // (t - ignition) / burnTimeScale, times thrustScale / burnTimeScale (the impulse scales with
     // thrustScale only); 0 before its ignition. The one statement of the per-copy formula.
-    double copyThrust(const MountedMotor& m, double t) const;
+    double copyThrust(const MountedMotor& m, double t, MotorCurveHint* hint = nullptr) const;
     // Whole-body mass properties at time t (dry + motors), CG from the nose tip.
-    MassProperties massAt(double t) const;
+    MassProperties massAt(double t, MotorCurveHint* hints = nullptr) const;
     // Flight time of motor i's burnout (ignition + burn time, scaled); infinite if it never fires.
     double burnoutTime(size_t i) const;
     // The last burnout of the motors that fire (0 if none): from then on mass and thrust are

@@ -123,9 +123,9 @@ double motorForeX(const MotorMountInfo& mount, const Motor& motor)
     return mount.aftX_m - motor.length_m;
 }
 
-MassProperties motorMassAboutNose(const Motor& motor, double foreX_m, double t)
+MassProperties motorMassAboutNose(const Motor& motor, double foreX_m, double t, MotorCurveHint* hint)
 {
-    const MotorMassState ms = motor.massState(t);
+    const MotorMassState ms = hint ? motor.massState(t, *hint) : motor.massState(t);
     return {ms.mass_kg, foreX_m + ms.cg_m, ms.ixx_kgm2, ms.iyy_kgm2};
 }
 

@@ -29,9 +29,11 @@ Motor applyMotorSettings(Motor motor, const MotorSettings& settings, const Desig
 // Where a motor sits and what it weighs there, the one home of both for the flight, the
 // stability panel and `loft-cli stability`: its aft end at the mount's aft end (overhang
 // included), so its fore end lies motor.length_m ahead of it; its mass, CG from the nose tip and
-// inertias (about its own CG) at motor time t.
+// inertias (about its own CG) at motor time t; `hint`, if given, the flight's MotorCurveHint of
+// this motor (the same bits, a faster search).
 double motorForeX(const MotorMountInfo& mount, const Motor& motor);
-MassProperties motorMassAboutNose(const Motor& motor, double foreX_m, double t);
+MassProperties motorMassAboutNose(const Motor& motor, double foreX_m, double t,
+                                  MotorCurveHint* hint = nullptr);
 // The same for every copy of the motor a mount holds (a cluster's tubes, MotorMountInfo::
 // instances), each at its own place across the axis (model/ClusterPattern.h: copiesAt).
 MassProperties motorMassInMount(const Motor& motor, const MotorMountInfo& mount, double t);
