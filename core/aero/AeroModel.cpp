@@ -132,7 +132,11 @@ AeroCoefficients AeroModel::evaluate(const FlightCondition& c) const
     const double baseArea = c.motorBurning ? std::max(0.0, buildUp_.baseArea_m2() - nozzleArea_)
                                            : buildUp_.baseArea_m2();
     out.cdFriction = cdf;
-    out.cdPressure = at(CdPressure) + buildUp_.stepDrag(mach, speed / nu) + buildUp_.tubeDuctDrag(speed / nu);
+    out.cdPressure = at(CdPressure);
+    // Radius steps and tube fins add drag that depends on the Reynolds number; a body with
+    // neither (most rockets) skips the two calls, whose sum is then exactly 0.
+    if (!buildUp_.steps().empty() || !buildUp_.tubeFins().empty())
+        out.cdPressure += buildUp_.stepDrag(mach, speed / nu) + buildUp_.tubeDuctDrag(speed / nu);
     out.cdParasitic = at(CdParasitic);
     out.cdBase = basePerArea * baseArea;
     out.cd0 = out.cdFriction + out.cdPressure + out.cdParasitic + out.cdBase;

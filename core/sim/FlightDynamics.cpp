@@ -229,7 +229,8 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         fc.kinematicViscosity = air.kinematicViscosity();
         fc.motorBurning = thrust > 0;
         fc.rollRate_radps = rollRate;
-        fc.pitchRate_radps = omegaPerp.norm();
+        const double pitchRate = omegaPerp.norm();
+        fc.pitchRate_radps = pitchRate;
         fc.cg_m = m.cg_m;  // pitch damping is about the CG (techdoc 3.2.3)
         if (m.cg_m != dampingCg_) {  // the factor depends on the CG alone: after burnout, once
             dampingCg_ = m.cg_m;
@@ -259,7 +260,6 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         // The normal force acts at the CP, a distance (cp - cg) aft of the CG along -axis.
         torque += (-(cp - m.cg_m) * axis).cross(normal);
         // Pitch/yaw damping (techdoc 3.2.3) opposes the transverse rotation.
-        const double pitchRate = omegaPerp.norm();
         if (pitchRate > 1e-12)
             torque -= qA * refLen * ac.cmDamping * omegaPerp / pitchRate;
         // Roll forcing from fin cant and roll damping (techdoc 3.3).
