@@ -48,8 +48,7 @@ AeroModel::AeroModel(const RocketGeometry& g, double nozzleRadius)
     for (const FinAero& f : fins)
         hasRollDependent_ = hasRollDependent_ || f.rollDependent();
     for (const auto& fg : buildUp_.frictionGroups())
-        rough_.push_back({fg.area, friction::roughLimit(fg.roughnessRatio),
-                          friction::roughCriticalRe(fg.roughnessRatio)});
+        rough_.push_back({fg.area, friction::roughSurface(fg.roughnessRatio)});
     if (buildUp_.bodyLift() > 0)
         liftCentroid_ = buildUp_.bodyLiftMoment() / buildUp_.bodyLift();
     else
@@ -77,7 +76,7 @@ AeroCoefficients AeroModel::evaluate(const FlightCondition& c) const
     auto at = [&](int col) { return r0[col] + t * (r1[col] - r0[col]); };
 
     // --- normal force and CP: bodies (linear + lift) and fins (eq. 3.19, 3.26, 3.29) ---
-    const double sa = std::sin(alpha);
+    const double sa = c.sinAlpha >= 0 && c.sinAlpha <= 1 ? c.sinAlpha : std::sin(alpha);
     const double sa2 = sa * sa;
     const double as = std::clamp(std::min(alpha, M_PI - alpha), 0.0, kFinStallAngle_rad);
     double cn = buildUp_.bodyCnAlpha() * sa + buildUp_.bodyLift() * sa2;
@@ -123,16 +122,21 @@ AeroCoefficients AeroModel::evaluate(const FlightCondition& c) const
 
     // --- drag (techdoc 3.4) ---
     const double re = speed * geometry_.length_m / nu;
-    const double smoothCf = friction::smoothIncompressible(re);
+    const double lnRe = std::log(re);  // once: the turbulent Re^0.2 and every surface's rough blend
+    const double smoothCf = friction::smoothIncompressible(re, lnRe);
     const double fs = at(FrictionSmooth), fr = at(FrictionRough);
     double cdf = 0;
     for (const auto& g : rough_)
-        cdf += g.area * friction::coefficientFast(smoothCf, re, fs, fr, g.roughCf, g.roughCritRe);
+        cdf += g.area * friction::coefficientFast(smoothCf, re, lnRe, fs, fr, g.surface);
     const double basePerArea = buildUp_.baseDragPerArea(mach);
     const double baseArea = c.motorBurning ? std::max(0.0, buildUp_.baseArea_m2() - nozzleArea_)
                                            : buildUp_.baseArea_m2();
     out.cdFriction = cdf;
-    out.cdPressure = at(CdPressure) + buildUp_.stepDrag(mach, speed / nu) + buildUp_.tubeDuctDrag(speed / nu);
+    out.cdPressure = at(CdPressure);
+    // Radius steps and tube fins add drag that depends on the Reynolds number; a body with
+    // neither (most rockets) skips the two calls, whose sum is then exactly 0.
+    if (!buildUp_.steps().empty() || !buildUp_.tubeFins().empty())
+        out.cdPressure += buildUp_.stepDrag(mach, speed / nu) + buildUp_.tubeDuctDrag(speed / nu);
     out.cdParasitic = at(CdParasitic);
     out.cdBase = basePerArea * baseArea;
     out.cd0 = out.cdFriction + out.cdPressure + out.cdParasitic + out.cdBase;

@@ -19,7 +19,8 @@ Eigen::Quaterniond orientation(const FlightState& y)
 } // namespace
 
 FlightDynamics::FlightDynamics(const FlightSetup& setup)
-    : s_(setup), altitudeTable_(setup.atmosphere, setup.wind, setup.siteElevation_m)
+    : s_(setup), curveHints_(setup.motors.size()),
+      altitudeTable_(setup.atmosphere, setup.wind, setup.siteElevation_m)
 {
     const double i = setup.railInclination_rad, az = setup.railAzimuth_rad;
     rail_ = Vec3(std::sin(i) * std::sin(az), std::sin(i) * std::cos(az), std::cos(i));
@@ -39,7 +40,7 @@ FlightDynamics::FlightDynamics(const FlightSetup& setup)
 
 FlightSetup::Thrust FlightDynamics::thrustAt(double t) const
 {
-    return t > thrustEnd_ ? FlightSetup::Thrust{} : s_.thrustAndMoment(t);
+    return t > thrustEnd_ ? FlightSetup::Thrust{} : s_.thrustAndMoment(t, curveHints_.data());
 }
 
 MassProperties FlightDynamics::massAt(double t) const
@@ -47,7 +48,7 @@ MassProperties FlightDynamics::massAt(double t) const
     // Past every burnout nothing changes (the clamp in Motor::massState).
     if (t >= spentTime_)
         return spentMass_;
-    return s_.massAt(t);
+    return s_.massAt(t, curveHints_.data());
 }
 
 double FlightDynamics::gravityAt(double altitudeMsl_m) const
@@ -212,15 +213,24 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
     FlightDiagnostics& dg = d ? *d : scratch_;  // every field the 6-DOF sets is set below
     dg.cp_m = m.cg_m;
     if (V > 1e-3) {
-        const double cosA = std::clamp(axis.dot(vRel) / V, -1.0, 1.0);
+        const double vAxial = axis.dot(vRel);
+        const double cosA = std::clamp(vAxial / V, -1.0, 1.0);
+        // The cross flow: the airspeed's part across the axis. Its share of V is sin(alpha),
+        // exactly as the angle's sine and better conditioned near alpha = 0 than sin(acos(cos
+        // alpha)); the angle itself (acos) is still needed by the fins' stall limit, the axial
+        // drag factor and the diagnostics (tumble check).
+        const Vec3 cross = vRel - vAxial * axis;
+        const double crossNorm = cross.norm();
         FlightCondition fc;
         fc.alpha_rad = std::acos(cosA);
+        fc.sinAlpha = std::min(crossNorm / V, 1.0);
         fc.speed_mps = V;
         fc.mach = V / air.speedOfSound_mps;
         fc.kinematicViscosity = air.kinematicViscosity();
         fc.motorBurning = thrust > 0;
         fc.rollRate_radps = rollRate;
-        fc.pitchRate_radps = omegaPerp.norm();
+        const double pitchRate = omegaPerp.norm();
+        fc.pitchRate_radps = pitchRate;
         fc.cg_m = m.cg_m;  // pitch damping is about the CG (techdoc 3.2.3)
         if (m.cg_m != dampingCg_) {  // the factor depends on the CG alone: after burnout, once
             dampingCg_ = m.cg_m;
@@ -230,8 +240,6 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         // The cross flow's direction in the body frame (the quaternion rolls the fins with the
         // body), from the body's y axis towards z as the fins' angles are; only for rockets with
         // sets of 1 or 2 fins, whose normal force depends on it. Its sense does not count (eq. 3.52).
-        const Vec3 cross = vRel - vRel.dot(axis) * axis;
-        const double crossNorm = cross.norm();
         if (s_.aero->hasRollDependentFins() && crossNorm > 1e-9 * V)
             fc.crossFlowAngle_rad = std::atan2(cross.dot(R.col(2)), cross.dot(R.col(1)));
         const AeroCoefficients ac = s_.aero->evaluate(fc);
@@ -252,7 +260,6 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         // The normal force acts at the CP, a distance (cp - cg) aft of the CG along -axis.
         torque += (-(cp - m.cg_m) * axis).cross(normal);
         // Pitch/yaw damping (techdoc 3.2.3) opposes the transverse rotation.
-        const double pitchRate = omegaPerp.norm();
         if (pitchRate > 1e-12)
             torque -= qA * refLen * ac.cmDamping * omegaPerp / pitchRate;
         // Roll forcing from fin cant and roll damping (techdoc 3.3).
