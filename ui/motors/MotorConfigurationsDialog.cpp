@@ -154,7 +154,7 @@ MotorConfigurationsDialog::MotorConfigurationsDialog(DesignDocument* doc, QWidge
     auto* l = new QVBoxLayout(this);
     l->addLayout(body, 1);
     l->addWidget(buttons);
-    resize(1280, 420);
+    resize(1500, 440);  // every column in sight on a 1600-pixel screen
 
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(add_, &QPushButton::clicked, this, [this] { askName(tr("Add motor configuration"), false); });
@@ -388,7 +388,7 @@ void MotorConfigurationsDialog::refreshTable()
     duplicate_->setEnabled(any);
     remove_->setEnabled(any);
     heading_->setText(any ? tr("In <b>%1</b>: each mount's motor (\u201cas built\u201d: the mount's own), "
-                               "and whether each stage flies.")
+                               "whether each stage flies, and how it separates.")
                                 .arg(name.toHtmlEscaped())
                           : tr("No motor configurations: every simulation flies the design as built. "
                                "Add one to switch stages off or give mounts other motors."));
