@@ -30,30 +30,15 @@ namespace loft::ui {
 
 namespace {
 
-// A mount's own motor (as built) in the form of a configuration's entry.
+// A mount's own motor (as built) in the form of a configuration's entry: core's carriedMotor
+// with no configuration, the one statement of what a mount carries.
 loft::MountMotor ownMotor(const Component& c)
 {
-    loft::MountMotor m;
-    if (c.type() == ComponentType::Stage) {
-        const auto& s = static_cast<const Stage&>(c);
-        m.motorRef = s.motorRef;
-        m.motorSettings = s.motorSettings;
-        m.motor = s.motor;
-        m.ejectionDelay_s = s.prop(Stage::MotorDelayP);
-        m.plugged = s.prop(Stage::MotorPluggedP) != 0.0;
-        m.ignitionEvent = s.ignitionEvent();
-        m.ignitionDelay_s = s.ignitionDelay_s();
-    } else if (isInstanceSet(c.type())) {
-        const auto& p = static_cast<const PodSet&>(c);
-        m.motorRef = p.motorRef;
-        m.motorSettings = p.motorSettings;
-        m.motor = p.motor;
-        if (c.type() == ComponentType::BoosterSet) {
-            m.ejectionDelay_s = c.prop(BoosterSet::MotorDelayP);
-            m.plugged = c.prop(BoosterSet::MotorPluggedP) != 0.0;
-        }
-    }
-    return m;
+    if (c.type() == ComponentType::Stage)
+        return carriedMotor(static_cast<const Stage&>(c), std::string());
+    if (isInstanceSet(c.type()))
+        return carriedMotor(static_cast<const PodSet&>(c), std::string());
+    return {};
 }
 
 QString motorText(const loft::MountMotor& m)
