@@ -1,5 +1,7 @@
 #include "sim/FlightDynamics.h"
 
+#include "util/AngleFromCosSin.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -217,13 +219,13 @@ FlightState FlightDynamics::freeDerivative(double t, const FlightState& y, Fligh
         const double cosA = std::clamp(vAxial / V, -1.0, 1.0);
         // The cross flow: the airspeed's part across the axis. Its share of V is sin(alpha),
         // exactly as the angle's sine and better conditioned near alpha = 0 than sin(acos(cos
-        // alpha)); the angle itself (acos) is still needed by the fins' stall limit, the axial
-        // drag factor and the diagnostics (tumble check).
+        // alpha)); the angle itself, for the fins' stall limit, the axial drag factor and the
+        // diagnostics (tumble check), from that sine where it is small (util/AngleFromCosSin.h).
         const Vec3 cross = vRel - vAxial * axis;
         const double crossNorm = cross.norm();
         FlightCondition fc;
-        fc.alpha_rad = std::acos(cosA);
         fc.sinAlpha = std::min(crossNorm / V, 1.0);
+        fc.alpha_rad = angleFromCosSin(cosA, fc.sinAlpha);
         fc.speed_mps = V;
         fc.mach = V / air.speedOfSound_mps;
         fc.kinematicViscosity = air.kinematicViscosity();
