@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 namespace loft {
 
@@ -43,12 +44,31 @@ std::vector<double> PinkNoise::autocovariances(const std::vector<double>& a)
     return gamma;
 }
 
-void PinkNoise::startStationary(const std::vector<double>& gamma)
+std::shared_ptr<const PinkNoise::StationaryStart> PinkNoise::stationaryStartFor(double alpha, int poles,
+                                                                                  const std::vector<double>& a)
 {
-    // history_ = L z with L L^T = C, C_ij = gamma_|i-j| (the covariance of x_{n-1} .. x_{n-P},
-    // the same forward and backward in time), z independent unit Gaussian deviates.
+    struct Entry {
+        double alpha;
+        int poles;
+        std::shared_ptr<const StationaryStart> start;
+    };
+    static std::mutex mutex;
+    static std::vector<Entry> cache;  // a few entries: WindModel uses one (alpha, poles)
+    constexpr size_t kMaxCached = 16;
+    {
+        const std::lock_guard<std::mutex> lock(mutex);
+        for (const Entry& e : cache)
+            if (e.alpha == alpha && e.poles == poles)
+                return e.start;
+    }
+    // L L^T = C, C_ij = gamma_|i-j| (the covariance of x_{n-1} .. x_{n-P}, the same forward and
+    // backward in time).
+    const std::vector<double> gamma = autocovariances(a);
     const size_t p = gamma.size();
-    std::vector<double> l(p * p, 0.0);  // Cholesky factor, row-major lower triangle
+    auto start = std::make_shared<StationaryStart>();
+    start->rawSigma = std::sqrt(gamma[0]);  // = stationaryStandardDeviation(a), the same sum
+    std::vector<double>& l = start->cholesky;
+    l.assign(p * p, 0.0);
     for (size_t i = 0; i < p; ++i) {
         for (size_t j = 0; j <= i; ++j) {
             double v = gamma[i - j];
@@ -60,6 +80,17 @@ void PinkNoise::startStationary(const std::vector<double>& gamma)
                 l[i * p + j] = l[j * p + j] > 0 ? v / l[j * p + j] : 0.0;
         }
     }
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (cache.size() < kMaxCached)
+        cache.push_back({alpha, poles, start});
+    return start;
+}
+
+void PinkNoise::startStationary(const StationaryStart& start)
+{
+    // history_ = L z, z independent unit Gaussian deviates.
+    const size_t p = history_.size();
+    const std::vector<double>& l = start.cholesky;
     std::vector<double> z(p);
     for (double& x : z)
         x = gaussian();
@@ -82,9 +113,9 @@ PinkNoise::PinkNoise(double alpha, int poles, uint64_t seed) : rng_(seed)
         a_.push_back(ak);
     }
     history_.assign(a_.size(), 0.0);
-    const std::vector<double> gamma = autocovariances(a_);
-    rawSigma_ = std::sqrt(gamma[0]);  // = stationaryStandardDeviation(a_), the same sum
-    startStationary(gamma);
+    const std::shared_ptr<const StationaryStart> start = stationaryStartFor(alpha, poles, a_);
+    rawSigma_ = start->rawSigma;
+    startStationary(*start);
 }
 
 double PinkNoise::gaussian()

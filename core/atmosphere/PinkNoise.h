@@ -19,6 +19,7 @@
 // run-in only approaches it; until issue 16's third round a run-in of 4096 samples was used, so a
 // seed gives another (equally distributed) realisation than it did before.
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -44,9 +45,19 @@ private:
     double gaussian();
     // The impulse response of the filter, until its tail no longer matters at double precision.
     static std::vector<double> impulseResponse(const std::vector<double>& a);
-    // Draws history_ from the stationary distribution of the filter's past outputs, given
-    // their autocovariances.
-    void startStationary(const std::vector<double>& gamma);
+    // What the start of a filter needs whatever its seed: the standard deviation of its raw
+    // output and the Cholesky factor of the covariance of its P past outputs. The same for
+    // every filter of one (alpha, poles) after clamping, so computed once per process and
+    // shared, under a lock (a Monte Carlo makes one filter a run on each thread; the impulse
+    // response behind it was about 5 % of a run's draw, docs/performance.md).
+    struct StationaryStart {
+        double rawSigma = 1;
+        std::vector<double> cholesky;  // row-major lower triangle, P x P
+    };
+    static std::shared_ptr<const StationaryStart> stationaryStartFor(double alpha, int poles,
+                                                                     const std::vector<double>& a);
+    // Draws history_ from the stationary distribution of the filter's past outputs.
+    void startStationary(const StationaryStart& start);
 
     std::mt19937_64 rng_;
     std::vector<double> a_;        // a_1 .. a_P

@@ -327,6 +327,14 @@ private slots:
         LOFT_COMPARE_REL(gamma[0], g0, 1e-12);
         LOFT_COMPARE_REL(gamma[1], g1, 1e-12);
         LOFT_COMPARE_REL(two.rawStandardDeviation(), std::sqrt(g0), 1e-12);
+        // The start is computed once per (alpha, poles) and shared: filters of other exponents
+        // made in between get their own (the AR(2) closed form of each).
+        for (double other : {1.0, alpha, 0.5, 1.0}) {
+            const PinkNoise f(other, 2, 3);
+            const double q1 = -f.coefficients()[0], q2 = -f.coefficients()[1];
+            LOFT_COMPARE_REL(f.rawStandardDeviation(),
+                             std::sqrt((1 - q2) / ((1 + q2) * ((1 - q2) * (1 - q2) - q1 * q1))), 1e-12);
+        }
 
         // The first two outputs of many seeds have the stationary statistics: unit variance and
         // the lag-1 correlation gamma_1 / gamma_0 (0.78). A filter started at rest would give a
