@@ -32,6 +32,28 @@ if(LOFT_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Link-time optimisation of the programs (issue 16, docs/performance.md "sixth round"): a flight
+# crosses core's libraries on every right-hand side (sim -> aero -> atmosphere -> motor), which
+# only the linker can inline. Core's libraries are compiled with their intermediate code beside
+# the ordinary code (-ffat-lto-objects, loft_add_domain); the shipped programs (loft-cli, loft)
+# and the benchmark link with -flto and optimise across them (loft_optimize_at_link), while the
+# test executables link the ordinary code, so their many links stay as cheap as before. The
+# results are the same bit for bit (no -ffast-math: inlining does not change IEEE arithmetic).
+option(LOFT_LTO "Link loft-cli, loft and bench_flight with link-time optimisation (GCC, Release)" ON)
+set(LOFT_LTO_ACTIVE OFF)
+if(LOFT_LTO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_BUILD_TYPE STREQUAL "Release"
+   AND NOT (LOFT_SANITIZE OR LOFT_FUZZ))
+  set(LOFT_LTO_ACTIVE ON)
+  # The archives' symbol index must include the intermediate code: GCC's wrappers of ar/ranlib.
+  set(CMAKE_AR "${CMAKE_CXX_COMPILER_AR}")
+  set(CMAKE_RANLIB "${CMAKE_CXX_COMPILER_RANLIB}")
+endif()
+function(loft_optimize_at_link target)
+  if(LOFT_LTO_ACTIVE)
+    target_link_options(${target} PRIVATE -flto=auto)
+  endif()
+endfunction()
+
 # Source-tree locations handed to tests and tools as compile definitions.
 set(LOFT_RESOURCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 get_filename_component(LOFT_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)

@@ -3,4 +3,5 @@
 add_executable(loft main.cpp)
 target_link_libraries(loft PRIVATE loft_ui)
 target_compile_options(loft PRIVATE -Wall -Wextra)
+loft_optimize_at_link(loft)
 install(TARGETS loft RUNTIME DESTINATION bin)
