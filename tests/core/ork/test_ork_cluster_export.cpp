@@ -13,6 +13,7 @@
 // And the cluster itself against OpenRocket's stored flight: four motors' thrust and mass.
 // (Hand calculations of N motors' thrust, mass and inertia: tests/core/sim/test_cluster_motors.cpp,
 // tests/core/files/test_ork_clusters.cpp; the liftoff mass against OpenRocket's: docs/validation.md.)
+#include "ComponentNamed.h"
 #include "NearCompare.h"
 #include "TestRockets.h"
 #include "model/Assembly.h"
@@ -30,6 +31,7 @@
 #include <fstream>
 
 using namespace loft;
+using loft::test::componentNamed;
 
 namespace {
 
@@ -45,16 +47,6 @@ pugi::xml_node element(const pugi::xml_node& root, const char* tag, const char* 
     return root.find_node([&](const pugi::xml_node& n) {
         return std::string(n.name()) == tag && std::string(n.child_value("name")) == name;
     });
-}
-
-const Component* byName(const Component& root, const std::string& name)
-{
-    const Component* out = nullptr;
-    root.visit([&](const Component& c) {
-        if (!out && c.name() == name)
-            out = &c;
-    });
-    return out;
 }
 
 // `design` written as .ork and read back.
@@ -90,8 +82,8 @@ void TestOrkClusterExport::clusteredMotorsWritesOpenRocketsMeaning()
     const double tube = ringMass(680, 0.0095, 0.009, 0.075), block = ringMass(680, 0.009, 0.006, 0.005);
     LOFT_COMPARE_REL(tube, 1.4820e-3, 1e-4);
     LOFT_COMPARE_REL(block, 0.48066e-3, 1e-4);
-    const Component* mount = byName(*d.rocket, "Clustered Inner Tube");
-    const Component* engineBlock = byName(*d.rocket, "Engine block");
+    const Component* mount = componentNamed(*d.rocket, "Clustered Inner Tube");
+    const Component* engineBlock = componentNamed(*d.rocket, "Engine block");
     QVERIFY(mount && engineBlock);
     // The import holds each as four copies' mass (one tube of four tubes' mass, on the axis).
     LOFT_COMPARE_REL(mount->massProperties().mass_kg, 4 * tube, 1e-12);
@@ -112,8 +104,8 @@ void TestOrkClusterExport::clusteredMotorsWritesOpenRocketsMeaning()
     QCOMPARE(QString(b.child_value("overridesubcomponentsmass")), QString("false"));
 
     // Read back: the same masses (the reader's meaning, validated against OpenRocket's flight).
-    const Component* mountBack = byName(*back.rocket, "Clustered Inner Tube");
-    const Component* blockBack = byName(*back.rocket, "Engine block");
+    const Component* mountBack = componentNamed(*back.rocket, "Clustered Inner Tube");
+    const Component* blockBack = componentNamed(*back.rocket, "Engine block");
     QVERIFY(mountBack && blockBack);
     LOFT_COMPARE_REL(mountBack->massProperties().mass_kg, mount->massProperties().mass_kg, 1e-12);
     LOFT_COMPARE_REL(blockBack->massProperties().mass_kg, engineBlock->massProperties().mass_kg, 1e-12);
@@ -157,7 +149,7 @@ void TestOrkClusterExport::loftClusterWeighsTheSameInOpenRocket()
 
     // Read back (the reader multiplies a cluster's parts by 3, as OpenRocket does): the same
     // dry mass and CG as Loft's design.
-    const Component* ringBack = byName(*back.rocket, "Thrust ring");
+    const Component* ringBack = componentNamed(*back.rocket, "Thrust ring");
     QVERIFY(ringBack);
     LOFT_COMPARE_REL(ringBack->massProperties().mass_kg, 0.006, 1e-12);
     LOFT_COMPARE_REL(dryMass(*back.rocket).mass_kg, dryMass(*d.rocket).mass_kg, 1e-12);

@@ -3,6 +3,7 @@
 // equal the ones OpenRocket stored in its flight data; the stored summaries equal
 // stored-results.csv; and small hand-written designs check positions, overrides, deployment
 // overrides, launch conditions and old-format automatic radii against hand calculations.
+#include "ComponentNamed.h"
 #include "NearCompare.h"
 #include "model/Assembly.h"
 #include "model/BodyTube.h"
@@ -29,6 +30,7 @@
 #include <map>
 
 using namespace loft;
+using loft::test::componentNamed;
 
 namespace {
 
@@ -51,16 +53,6 @@ std::vector<const Component*> ofType(const Component& root, ComponentType t)
             out.push_back(&c);
     });
     return out;
-}
-
-const Component* named(const Component& root, const std::string& name)
-{
-    const Component* found = nullptr;
-    root.visit([&](const Component& c) {
-        if (!found && c.name() == name)
-            found = &c;
-    });
-    return found;
 }
 
 // Mass of c and its subtree about the nose tip.
@@ -196,7 +188,7 @@ void TestOrkImport::simpleModelRocketEqualsItsXml()
     LOFT_COMPARE_ABS(nose.aftRadius(), 0.0125, 1e-12);
     LOFT_COMPARE_ABS(nose.prop(Component::DensityP), 1050.0, 1e-9);
     QCOMPARE(QString::fromStdString(nose.materialName()), QString("Polystyrene"));
-    const auto& shoulder = static_cast<const InnerTube&>(*named(r, "Nose cone shoulder"));
+    const auto& shoulder = static_cast<const InnerTube&>(*componentNamed(r, "Nose cone shoulder"));
     LOFT_COMPARE_ABS(shoulder.outerRadius(), 0.0115, 1e-12);
     LOFT_COMPARE_ABS(shoulder.length(), 0.02, 1e-12);
     LOFT_COMPARE_ABS(shoulder.innerRadius(), 0.0095, 1e-12);
@@ -225,7 +217,7 @@ void TestOrkImport::simpleModelRocketEqualsItsXml()
     LOFT_COMPARE_ABS(lug.innerRadius(), 0.0025, 1e-12);
     LOFT_COMPARE_ABS(lug.absoluteX(), 0.1 + 0.5 * (0.3 - 0.035), 1e-12);  // middle, offset 0
 
-    const auto& mount = static_cast<const InnerTube&>(*named(r, "Inner Tube"));
+    const auto& mount = static_cast<const InnerTube&>(*componentNamed(r, "Inner Tube"));
     LOFT_COMPARE_ABS(mount.length(), 0.075, 1e-12);
     LOFT_COMPARE_ABS(mount.outerRadius(), 0.0095, 1e-12);
     LOFT_COMPARE_ABS(mount.innerRadius(), 0.009, 1e-12);
@@ -264,8 +256,8 @@ void TestOrkImport::simpleModelRocketEqualsItsXml()
     LOFT_COMPARE_ABS(chute.prop(Component::DensityP), 0.067, 1e-12);
     LOFT_COMPARE_ABS(chute.absoluteX(), 0.1 + 0.032, 1e-12);
     // Shock cord: 0.4 m of 0.0018 kg/m cord.
-    LOFT_COMPARE_ABS(named(r, "Shock cord")->massProperties().mass_kg, 0.4 * 0.0018, 1e-12);
-    LOFT_COMPARE_ABS(named(r, "Wadding")->massProperties().mass_kg, 0.002, 1e-12);
+    LOFT_COMPARE_ABS(componentNamed(r, "Shock cord")->massProperties().mass_kg, 0.4 * 0.0018, 1e-12);
+    LOFT_COMPARE_ABS(componentNamed(r, "Wadding")->massProperties().mass_kg, 0.002, 1e-12);
 
     // Simulation 1 flies the A8-3: 3 s ejection delay, 1 m rod, 2 m/s wind from pi/2 (east).
     QCOMPARE(QString::fromStdString(f.libraryMotor->digest.substr(0, 8)), QString("22aec012"));
@@ -331,10 +323,10 @@ void TestOrkImport::everyFileOpensAndListsWhatIsNotModelled()
         // The free-form 'Cockpit' on the nose cone is a fin set there (not mass only), and the
         // fin sets keep their <rotation>: the right ventral fin's 150 deg.
         QVERIFY(first.fullyModelled());
-        const Component* cockpit = named(*first.design.rocket, "Cockpit");
+        const Component* cockpit = componentNamed(*first.design.rocket, "Cockpit");
         QVERIFY(cockpit && cockpit->type() == ComponentType::FreeformFinSet);
         QCOMPARE(cockpit->parent()->type(), ComponentType::NoseCone);
-        const auto* ventral = static_cast<const FinSet*>(named(*first.design.rocket, "Right ventral fin"));
+        const auto* ventral = static_cast<const FinSet*>(componentNamed(*first.design.rocket, "Right ventral fin"));
         QVERIFY(ventral);
         LOFT_COMPARE_ABS(ventral->rotation_rad(), 150 * M_PI / 180, 1e-9);
     }
@@ -477,13 +469,13 @@ void TestOrkImport::axialPositionMethods()
     Warnings w;
     const OrkFlight f = readOrkFlight(t.path(), "", &w);
     const Rocket& r = *f.design.rocket;
-    LOFT_COMPARE_ABS(named(r, "top")->absoluteX(), 0.11, 1e-12);
-    LOFT_COMPARE_ABS(named(r, "middle")->absoluteX(), 0.1 + 0.5 * (0.5 - 0.02) + 0.005, 1e-12);
-    LOFT_COMPARE_ABS(named(r, "bottom")->absoluteX(), 0.6 - 0.02 - 0.01, 1e-12);
+    LOFT_COMPARE_ABS(componentNamed(r, "top")->absoluteX(), 0.11, 1e-12);
+    LOFT_COMPARE_ABS(componentNamed(r, "middle")->absoluteX(), 0.1 + 0.5 * (0.5 - 0.02) + 0.005, 1e-12);
+    LOFT_COMPARE_ABS(componentNamed(r, "bottom")->absoluteX(), 0.6 - 0.02 - 0.01, 1e-12);
     // "after": behind the previous part ("bottom": 0.57 to 0.59), plus the offset.
-    LOFT_COMPARE_ABS(named(r, "after")->absoluteX(), 0.59 + 0.03, 1e-12);
-    LOFT_COMPARE_ABS(named(r, "absolute")->absoluteX(), 0.3, 1e-12);
-    LOFT_COMPARE_ABS(named(r, "old")->absoluteX(), 0.58, 1e-12);
+    LOFT_COMPARE_ABS(componentNamed(r, "after")->absoluteX(), 0.59 + 0.03, 1e-12);
+    LOFT_COMPARE_ABS(componentNamed(r, "absolute")->absoluteX(), 0.3, 1e-12);
+    LOFT_COMPARE_ABS(componentNamed(r, "old")->absoluteX(), 0.58, 1e-12);
 }
 
 void TestOrkImport::massOverrides()
@@ -500,7 +492,7 @@ void TestOrkImport::massOverrides()
         const TempOrk t(design(parts, "", "1.10", "<overridemass>0.2</overridemass><overridesubcomponentsmass>true</overridesubcomponentsmass>"));
         const OrkFlight flight_r = readOrkFlight(t.path(), "", &w);
         const Rocket& r = *flight_r.design.rocket;
-        const MassProperties m = subtree(*named(r, "B"));
+        const MassProperties m = subtree(*componentNamed(r, "B"));
         LOFT_COMPARE_REL(m.mass_kg, 0.2, 1e-9);
         LOFT_COMPARE_ABS(m.cg_m, computedCg, 1e-9);
     }
@@ -509,8 +501,8 @@ void TestOrkImport::massOverrides()
         const TempOrk t(design(parts, "", "1.10", "<overridemass>0.2</overridemass><overridesubcomponentsmass>false</overridesubcomponentsmass>"));
         const OrkFlight flight_r = readOrkFlight(t.path(), "", &w);
         const Rocket& r = *flight_r.design.rocket;
-        LOFT_COMPARE_REL(subtree(*named(r, "B")).mass_kg, 0.24, 1e-9);
-        LOFT_COMPARE_REL(named(r, "B")->massProperties().mass_kg, 0.2, 1e-9);
+        LOFT_COMPARE_REL(subtree(*componentNamed(r, "B")).mass_kg, 0.24, 1e-9);
+        LOFT_COMPARE_REL(componentNamed(r, "B")->massProperties().mass_kg, 0.2, 1e-9);
     }
     {
         // CG of the tube and its parts moved to 0.1 m behind the tube's fore end (format 1.8
@@ -518,7 +510,7 @@ void TestOrkImport::massOverrides()
         const TempOrk t(design(parts, "", "1.8", "<overridecg>0.1</overridecg><overridesubcomponents>true</overridesubcomponents>"));
         const OrkFlight flight_r = readOrkFlight(t.path(), "", &w);
         const Rocket& r = *flight_r.design.rocket;
-        const MassProperties m = subtree(*named(r, "B"));
+        const MassProperties m = subtree(*componentNamed(r, "B"));
         LOFT_COMPARE_REL(m.mass_kg, computed, 1e-9);
         LOFT_COMPARE_ABS(m.cg_m, 0.2, 1e-9);
     }
@@ -548,11 +540,11 @@ void TestOrkImport::dragOverrides()
     {
         const TempOrk t(design(fins, "", "1.10", "<overridecd>0.25</overridecd><overridesubcomponentscd>true</overridesubcomponentscd>"));
         const OrkFlight f = readOrkFlight(t.path(), "", &w);
-        const Component& b = *named(*f.design.rocket, "B");
+        const Component& b = *componentNamed(*f.design.rocket, "B");
         QCOMPARE(b.prop(Component::OverrideCd), 1.0);
         QCOMPARE(b.prop(Component::CdOverride), 0.25);
         QCOMPARE(b.prop(Component::OverrideSubcomponentsCd), 1.0);
-        const Component& fs = *named(*f.design.rocket, "F");
+        const Component& fs = *componentNamed(*f.design.rocket, "F");
         QCOMPARE(fs.prop(Component::CdOverride), 0.07);
         QCOMPARE(fs.prop(Component::OverrideSubcomponentsCd), 0.0);
         // The tube covers the fins: the rocket's override sum is the tube's alone.
@@ -619,24 +611,24 @@ void TestOrkImport::deploymentOverridesPerConfiguration()
     Warnings w;
     const OrkFlight flight_a = readOrkFlight(t.path(), "A", &w);
     const Rocket& a = *flight_a.design.rocket;
-    const auto& pa = static_cast<const Parachute&>(*named(a, "P"));
+    const auto& pa = static_cast<const Parachute&>(*componentNamed(a, "P"));
     QCOMPARE(pa.deployEvent(), DeployEvent::Apogee);
     LOFT_COMPARE_ABS(pa.deployDelay_s(), 1.5, 1e-12);
     const OrkFlight fb = readOrkFlight(t.path(), "B", &w);
-    const auto& pb = static_cast<const Parachute&>(*named(*fb.design.rocket, "P"));
+    const auto& pb = static_cast<const Parachute&>(*componentNamed(*fb.design.rocket, "P"));
     QCOMPARE(pb.deployEvent(), DeployEvent::Altitude);
     LOFT_COMPARE_ABS(pb.deployAltitude_m(), 150.0, 1e-12);
     // "never": the parachute rides along packed (Loft's never), its mass
     // pi/4 0.5^2 0.05 + 4 x 0.4 x 0.002 kg at the middle of its packed length.
     const OrkFlight fc = readOrkFlight(t.path(), "C", &w);
-    const auto& packed = static_cast<const Parachute&>(*named(*fc.design.rocket, "P"));
+    const auto& packed = static_cast<const Parachute&>(*componentNamed(*fc.design.rocket, "P"));
     QCOMPARE(packed.deployEvent(), DeployEvent::Never);
     LOFT_COMPARE_REL(packed.massProperties().mass_kg, M_PI / 4 * 0.25 * 0.05 + 4 * 0.4 * 0.002, 1e-12);
     LOFT_COMPARE_ABS(packed.absoluteX() + packed.massProperties().cg_m, 0.1 + 0.05 + 0.025, 1e-12);
     // "launch" (+ delay): Loft's launch event, without a warning.
     Warnings wd;
     const OrkFlight fd = readOrkFlight(t.path(), "D", &wd);
-    const auto& pd = static_cast<const Parachute&>(*named(*fd.design.rocket, "P"));
+    const auto& pd = static_cast<const Parachute&>(*componentNamed(*fd.design.rocket, "P"));
     QCOMPARE(pd.deployEvent(), DeployEvent::Launch);
     LOFT_COMPARE_ABS(pd.deployDelay_s(), 2.5, 1e-12);
     for (const Warning& x : wd)
@@ -696,8 +688,8 @@ void TestOrkImport::oldFormatAutomaticRadii()
     Warnings w;
     const OrkFlight flight_r = readOrkFlight(t.path(), "", &w);
     const Rocket& r = *flight_r.design.rocket;
-    LOFT_COMPARE_ABS(static_cast<const BodyTube*>(named(r, "B"))->outerRadius(), 0.02, 1e-12);
-    const auto* tr = static_cast<const Transition*>(named(r, "Tail"));
+    LOFT_COMPARE_ABS(static_cast<const BodyTube*>(componentNamed(r, "B"))->outerRadius(), 0.02, 1e-12);
+    const auto* tr = static_cast<const Transition*>(componentNamed(r, "Tail"));
     LOFT_COMPARE_ABS(tr->foreRadius(), 0.02, 1e-12);
     LOFT_COMPARE_ABS(tr->aftRadius(), 0.015, 1e-12);
 }
@@ -716,8 +708,8 @@ void TestOrkImport::storedAutomaticValueIsNotTheRadius()
     Warnings w;
     const OrkFlight flight = readOrkFlight(t.path(), "", &w);
     const Rocket& r = *flight.design.rocket;
-    LOFT_COMPARE_ABS(static_cast<const BodyTube*>(named(r, "B"))->outerRadius(), 0.03, 1e-12);
-    LOFT_COMPARE_ABS(static_cast<const NoseCone*>(named(r, "N"))->aftRadius(), 0.03, 1e-12);
+    LOFT_COMPARE_ABS(static_cast<const BodyTube*>(componentNamed(r, "B"))->outerRadius(), 0.03, 1e-12);
+    LOFT_COMPARE_ABS(static_cast<const NoseCone*>(componentNamed(r, "N"))->aftRadius(), 0.03, 1e-12);
 
     // The real case: "Dual parachute deployment.ork" stores "auto 0.025" on its first tube,
     // between an automatic nose cone base and automatic tubes that end at a fixed 0.028321 m
@@ -753,12 +745,12 @@ void TestOrkImport::ringCopiesTabsAndClusters()
     LOFT_COMPARE_ABS(rings[1]->absoluteX() - rings[0]->absoluteX(), 0.05, 1e-12);
     LOFT_COMPARE_REL(rings[0]->massProperties().mass_kg, tubeMassOf(0.019, 0.01, 0.003, 600), 1e-12);
     // Tabs: 4 x 10 mm x 40 mm x 3 mm of 700 kg/m^3, starting 5 mm behind the root leading edge.
-    const Component* tabs = named(r, "F tabs");
+    const Component* tabs = componentNamed(r, "F tabs");
     QVERIFY(tabs);
     LOFT_COMPARE_REL(tabs->massProperties().mass_kg, 4 * 0.01 * 0.04 * 0.003 * 700, 1e-12);
-    LOFT_COMPARE_ABS(tabs->absoluteX(), named(r, "F")->absoluteX() + 0.005, 1e-12);
+    LOFT_COMPARE_ABS(tabs->absoluteX(), componentNamed(r, "F")->absoluteX() + 0.005, 1e-12);
     // A 3-tube cluster weighs three tubes.
-    LOFT_COMPARE_REL(named(r, "Cluster")->massProperties().mass_kg, 3 * tubeMassOf(0.0095, 0.009, 0.07, 680), 1e-12);
+    LOFT_COMPARE_REL(componentNamed(r, "Cluster")->massProperties().mass_kg, 3 * tubeMassOf(0.0095, 0.009, 0.07, 680), 1e-12);
 }
 
 // 03.Three-stage.ork with its sustainer's mount made a "double" cluster: the stage holds one
