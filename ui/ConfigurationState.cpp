@@ -29,15 +29,11 @@ std::map<std::string, loft::SeparationRule>* configurationSeparationsOf(Componen
     return nullptr;
 }
 
-namespace {
-
 std::map<std::string, loft::Deployment>* configurationDeploymentsOf(Component* c)
 {
     auto* r = dynamic_cast<RecoveryDevice*>(c);
     return r ? &r->configurationDeployments : nullptr;
 }
-
-} // namespace
 
 ConfigurationState ConfigurationState::of(const Design& d)
 {

@@ -41,5 +41,7 @@ std::map<std::string, loft::MountMotor>* configurationMotorsOf(Component* c);
 const std::map<std::string, loft::MountMotor>* configurationMotorsOf(const Component* c);
 // The per-configuration separation rules of a Stage or booster set; null for any other part.
 std::map<std::string, loft::SeparationRule>* configurationSeparationsOf(Component* c);
+// The per-configuration deployments of a recovery device; null for any other part.
+std::map<std::string, loft::Deployment>* configurationDeploymentsOf(Component* c);
 
 } // namespace loft::ui

@@ -5,8 +5,11 @@
 #include "model/Assembly.h"
 #include "model/MotorConfigurations.h"
 #include "model/PodSet.h"
+#include "model/RecoveryDevice.h"
 #include "motor/Motor.h"
 #include "motors/MotorBrowser.h"
+#include "widgets/QuantityField.h"
+#include "widgets/UnitSystem.h"
 
 #include <QCheckBox>
 #include <QColor>
@@ -121,8 +124,8 @@ MotorConfigurationsDialog::MotorConfigurationsDialog(DesignDocument* doc, QWidge
     message_->hide();
     table_ = new QTableWidget(0, ColumnCount, this);
     table_->setHorizontalHeaderLabels({tr("Mount"), tr("Flies"), tr("Motor"), tr("Ejection delay"), tr("Plugged"),
-                                       tr("Ignition"), tr("Ignition delay"), tr("Separation"),
-                                       tr("Separation delay")});
+                                       tr("Ignition"), tr("Ignition delay"), tr("Separation / deployment"),
+                                       tr("Its delay"), tr("Deploy altitude")});
     table_->setSelectionMode(QAbstractItemView::NoSelection);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
@@ -239,12 +242,18 @@ bool MotorConfigurationsDialog::duplicateSelected(const QString& name)
                            MotorConfiguration copy = *findConfiguration(d, from);
                            copy.name = n;
                            d.configurations.push_back(copy);
+                           // Every part's entries for it: motors, separations, deployments.
+                           const auto copyEntry = [&](auto* entries) {
+                               if (!entries)
+                                   return;
+                               const auto it = entries->find(from);
+                               if (it != entries->end())
+                                   (*entries)[n] = it->second;
+                           };
                            d.rocket->visitMutable([&](Component& c) {
-                               if (auto* m = configurationMotorsOf(&c)) {
-                                   const auto it = m->find(from);
-                                   if (it != m->end())
-                                       (*m)[n] = it->second;
-                               }
+                               copyEntry(configurationMotorsOf(&c));
+                               copyEntry(configurationSeparationsOf(&c));
+                               copyEntry(configurationDeploymentsOf(&c));
                            });
                            return true;
                        });
@@ -294,10 +303,18 @@ void MotorConfigurationsDialog::refresh()
         if (!selectConfiguration(selected) && list_->count() > 0)
             list_->setCurrentRow(0);
     }
-    // The rows: every stage and every pod or booster set that holds a mount, in tree order.
+    // The rows: every stage, every pod or booster set that holds a mount and every recovery
+    // device, in tree order.
     rows_.clear();
     d.rocket->visit([&](const Component& c) {
         const bool stage = c.type() == ComponentType::Stage;
+        if (dynamic_cast<const RecoveryDevice*>(&c)) {
+            Row r;
+            r.path = pathOf(c);
+            r.recovery = true;
+            rows_.push_back(r);
+            return;
+        }
         if (!stage && !isInstanceSet(c.type()))
             return;
         const MotorMountInfo mount = findMotorMount(c);
@@ -373,7 +390,8 @@ void MotorConfigurationsDialog::refreshTable()
     duplicate_->setEnabled(any);
     remove_->setEnabled(any);
     heading_->setText(any ? tr("In <b>%1</b>: each mount's motor (\u201cas built\u201d: the mount's own), "
-                               "whether each stage flies, and how it separates.")
+                               "whether each stage flies, how it separates and how each recovery device "
+                               "deploys.")
                                 .arg(name.toHtmlEscaped())
                           : tr("No motor configurations: every simulation flies the design as built. "
                                "Add one to switch stages off or give mounts other motors."));
@@ -402,10 +420,14 @@ void MotorConfigurationsDialog::fillRow(int r)
     };
     const Component* mount = row.hasMount ? doc_->component(row.mount) : nullptr;
     const QString partName = QString::fromStdString(part->name());
-    setText(MountCol, mount ? tr("%1 \u2014 %2").arg(partName, QString::fromStdString(mount->name()))
-                            : tr("%1 (no motor mount)").arg(partName));
-    if (!row.stage)
-        table_->item(r, MountCol)->setText(QStringLiteral("    ") + table_->item(r, MountCol)->text());
+    setText(MountCol, row.recovery ? partName
+                      : mount      ? tr("%1 \u2014 %2").arg(partName, QString::fromStdString(mount->name()))
+                                   : tr("%1 (no motor mount)").arg(partName));
+    // Indented once per stage or set holding it: a set under its stage, a device under its set.
+    int depth = 0;
+    for (const Component* p = part->parent(); p && p->type() != ComponentType::Rocket; p = p->parent())
+        depth += p->type() == ComponentType::Stage || isInstanceSet(p->type()) ? 1 : 0;
+    table_->item(r, MountCol)->setText(QString(4 * depth, ' ') + table_->item(r, MountCol)->text());
 
     // Flies: a stage's switch.
     const Component* stage = doc_->component({row.path.front()});
@@ -420,7 +442,12 @@ void MotorConfigurationsDialog::fillRow(int r)
     } else {
         setText(FliesCol, QString());
     }
-    fillSeparation(r, stageFlies);
+    fillRule(r);
+    if (row.recovery) {
+        for (int col : {MotorCol, DelayCol, PluggedCol, IgnitionCol, IgnitionDelayCol})
+            setText(col, QString());
+        return;
+    }
 
     const std::optional<loft::MountMotor> own = entry(r);
     const loft::MountMotor shown = own ? *own : ownMotor(*part);
@@ -522,94 +549,179 @@ void MotorConfigurationsDialog::fillRow(int r)
     }
 }
 
-// The row's separation columns: an event and a delay for a stage below the uppermost and for a
-// booster set that flies; a dash for any other.
-void MotorConfigurationsDialog::fillSeparation(int r, bool flies)
+bool MotorConfigurationsDialog::flies(const ComponentPath& path) const
 {
-    const SeparationRule* rule = nullptr;
-    SeparationRule shown;
+    const MotorConfiguration* c = findConfiguration(doc_->design(), selectedConfiguration().toStdString());
+    if (!c)
+        return false;
+    for (const Component* p = doc_->component(path); p; p = p->parent())
+        if ((p->type() == ComponentType::Stage || p->type() == ComponentType::BoosterSet) && !c->isStageActive(p->name()))
+            return false;
+    return true;
+}
+
+std::optional<MotorConfigurationsDialog::RuleView> MotorConfigurationsDialog::ruleView(int row) const
+{
+    if (row < 0 || row >= rowCount())
+        return std::nullopt;
+    const Row& r = rows_[static_cast<size_t>(row)];
+    const Component* part = doc_->component(r.path);
     const std::string name = selectedConfiguration().toStdString();
-    const Component* part = doc_->component(rowPath(r));
-    const Row& row = rows_[static_cast<size_t>(r)];
-    if (part && flies && row.stage && row.path.front() > 0) {
-        shown = separationRule(static_cast<const Stage&>(*part), name);
-        rule = &shown;
-    } else if (part && flies && part->type() == ComponentType::BoosterSet) {
-        shown = separationRule(static_cast<const BoosterSet&>(*part), name);
-        rule = &shown;
+    if (!part || !findConfiguration(doc_->design(), name) || !flies(r.path))
+        return std::nullopt;
+    if (r.recovery) {
+        const Deployment d = deploymentOf(static_cast<const RecoveryDevice&>(*part), name);
+        return RuleView{RecoveryDevice::DeployEventP, RecoveryDevice::DeployDelay, RecoveryDevice::DeployAltitude,
+                        static_cast<int>(d.event), d.delay_s, d.altitude_m};
     }
+    if (r.stage && r.path.front() > 0) {
+        const SeparationRule s = separationRule(static_cast<const Stage&>(*part), name);
+        return RuleView{Stage::SeparationEventP, Stage::SeparationDelayP, -1, static_cast<int>(s.event), s.delay_s, 0};
+    }
+    if (part->type() == ComponentType::BoosterSet) {
+        const SeparationRule s = separationRule(static_cast<const BoosterSet&>(*part), name);
+        return RuleView{BoosterSet::SeparationEventP, BoosterSet::SeparationDelayP, -1, static_cast<int>(s.event),
+                        s.delay_s, 0};
+    }
+    return std::nullopt;
+}
+
+bool MotorConfigurationsDialog::acceptsRule(int row, bool deployment, int event, double delay_s, double altitude_m) const
+{
+    const std::optional<RuleView> rule = ruleView(row);
+    if (!rule || rows_[static_cast<size_t>(row)].recovery != deployment)
+        return false;
+    const PropertySet& props = doc_->component(rowPath(row))->props();
+    return props.validate(rule->eventP, event).empty() && props.validate(rule->delayP, delay_s).empty()
+           && (rule->altitudeP < 0 || props.validate(rule->altitudeP, altitude_m).empty());
+}
+
+// The row's rule columns: an event and a delay for a stage below the uppermost and for a booster
+// set (their separation), the same and an altitude for a recovery device (its deployment), when
+// the part flies; a dash for any other.
+void MotorConfigurationsDialog::fillRule(int r)
+{
+    const std::optional<RuleView> rule = ruleView(r);
+    const Row& row = rows_[static_cast<size_t>(r)];
+    auto dash = [&](int col, const QString& tip) {
+        auto* item = new QTableWidgetItem(QStringLiteral("\u2014"));
+        item->setForeground(palette().color(QPalette::Disabled, QPalette::Text));
+        item->setToolTip(tip);
+        table_->setItem(r, col, item);
+    };
     if (!rule) {
-        for (int col : {SeparationCol, SeparationDelayCol}) {
-            auto* item = new QTableWidgetItem(QStringLiteral("\u2014"));
-            item->setForeground(palette().color(QPalette::Disabled, QPalette::Text));
-            item->setToolTip(row.stage ? tr("The uppermost stage does not separate") : QString());
-            table_->setItem(r, col, item);
-        }
+        const QString why = !flies(row.path) ? tr("Does not fly in this configuration")
+                            : row.stage      ? tr("The uppermost stage does not separate")
+                                             : QString();
+        for (int col : {SeparationCol, SeparationDelayCol, DeployAltitudeCol})
+            dash(col, why);
         return;
     }
-    const int eventP = row.stage ? int(Stage::SeparationEventP) : int(BoosterSet::SeparationEventP);
-    const int delayP = row.stage ? int(Stage::SeparationDelayP) : int(BoosterSet::SeparationDelayP);
-    const auto& specs = part->props().specs();
+    const auto& specs = doc_->component(row.path)->props().specs();
+    const auto spec = [&specs](int index) -> const PropertySpec& { return specs[static_cast<size_t>(index)]; };
     auto* event = new QComboBox;
-    for (const std::string& choice : specs[static_cast<size_t>(eventP)].choices)
+    for (const std::string& choice : spec(rule->eventP).choices)
         event->addItem(prettyChoice(choice));
-    event->setCurrentIndex(static_cast<int>(shown.event));
-    event->setToolTip(tr("What separates it from the stack above in this configuration"));
+    event->setCurrentIndex(rule->event);
+    event->setToolTip(row.recovery ? tr("When it deploys in this configuration")
+                                   : tr("What separates it from the stack above in this configuration"));
     auto* delay = new QDoubleSpinBox;
-    delay->setRange(specs[static_cast<size_t>(delayP)].min, specs[static_cast<size_t>(delayP)].max);
+    delay->setRange(spec(rule->delayP).min, spec(rule->delayP).max);
     delay->setDecimals(1);
     delay->setSuffix(tr(" s"));
-    delay->setValue(shown.delay_s);
+    delay->setValue(rule->delay_s);
+    QuantityField* altitude = nullptr;
+    if (rule->altitudeP >= 0) {
+        altitude = new QuantityField;
+        altitude->setUnit(UnitSystem::instance().unitFor(spec(rule->altitudeP)));
+        const int altitudeP = rule->altitudeP;
+        const PropertySet* props = &doc_->component(row.path)->props();
+        altitude->setValidator([props, altitudeP](double si) { return QString::fromStdString(props->validate(altitudeP, si)); });
+        altitude->setValue(rule->altitude_m);
+        altitude->setEnabled(rule->event == static_cast<int>(DeployEvent::Altitude));
+        altitude->setToolTip(QString::fromStdString(spec(rule->altitudeP).help));
+    }
+    // Every widget edits the whole rule: the other two as they are shown.
+    const auto apply = [this, r, event, delay, altitude](int e, double delay_s, std::optional<double> altitude_m) {
+        const double a = altitude_m ? *altitude_m : altitude ? altitude->value() : 0.0;
+        if (rows_[static_cast<size_t>(r)].recovery)
+            setDeployment(r, e, a, delay_s);
+        else
+            setSeparation(r, e, delay_s);
+    };
     connect(event, QOverload<int>::of(&QComboBox::activated), this,
-            [this, r, delay](int e) { setSeparation(r, e, delay->value()); });
-    connect(delay, &QDoubleSpinBox::editingFinished, this, [this, r, event, delay] {
-        setSeparation(r, event->currentIndex(), delay->value());
-    });
+            [apply, delay](int e) { apply(e, delay->value(), std::nullopt); });
+    connect(delay, &QDoubleSpinBox::editingFinished, this,
+            [apply, event, delay] { apply(event->currentIndex(), delay->value(), std::nullopt); });
     table_->setItem(r, SeparationCol, new QTableWidgetItem);
     table_->setCellWidget(r, SeparationCol, event);
     table_->setItem(r, SeparationDelayCol, new QTableWidgetItem);
     table_->setCellWidget(r, SeparationDelayCol, delay);
+    if (altitude) {
+        connect(altitude, &QuantityField::committed, this,
+                [apply, event, delay](double si) { apply(event->currentIndex(), delay->value(), si); });
+        table_->setItem(r, DeployAltitudeCol, new QTableWidgetItem);
+        table_->setCellWidget(r, DeployAltitudeCol, altitude);
+    } else {
+        dash(DeployAltitudeCol, row.recovery ? QString() : tr("Only a recovery device deploys at an altitude"));
+    }
 }
+
+namespace {
+
+// Puts `wanted` as the rule of the part at `path` in configuration `name`, one undo step named
+// `text`: an entry in the map `rulesOf` gives for that part, or none when it is the part's own
+// rule (as built). False (no step) when it is the rule already.
+template <class Rule, class RulesOf>
+bool putRule(DesignDocument* doc, const ComponentPath& path, const std::string& name, const Rule& wanted,
+             const Rule& now, const Rule& own, const QString& text, RulesOf rulesOf)
+{
+    if (wanted == now)
+        return false;
+    return editConfigurations(doc, text, [&](Design& d) {
+        auto* rules = rulesOf(componentAt(*d.rocket, path));
+        if (!rules)
+            return false;
+        if (wanted == own)
+            rules->erase(name);  // the part's own rule: as built
+        else
+            (*rules)[name] = wanted;
+        return true;
+    });
+}
+
+SeparationRule separationOf(const Component& part, const std::string& name)
+{
+    return part.type() == ComponentType::Stage ? separationRule(static_cast<const Stage&>(part), name)
+                                               : separationRule(static_cast<const BoosterSet&>(part), name);
+}
+
+} // namespace
 
 bool MotorConfigurationsDialog::setSeparation(int row, int separationEvent, double delay_s)
 {
-    if (row < 0 || row >= rowCount() || separationEvent < 0
-        || separationEvent > static_cast<int>(SeparationEvent::Never) || !(delay_s >= 0))
+    if (!acceptsRule(row, false, separationEvent, delay_s, 0))
         return false;
-    const Row& r = rows_[static_cast<size_t>(row)];
-    const Component* part = doc_->component(r.path);
+    const Component& part = *doc_->component(rowPath(row));
     const std::string name = selectedConfiguration().toStdString();
-    const MotorConfiguration* c = findConfiguration(doc_->design(), name);
-    if (!part || !c || !c->isStageActive(doc_->component({r.path.front()})->name()))
-        return false;
-    const bool stage = r.stage && r.path.front() > 0;
-    if (!stage && part->type() != ComponentType::BoosterSet)
-        return false;
     const SeparationRule wanted{static_cast<SeparationEvent>(separationEvent), delay_s};
-    const SeparationRule now = stage ? separationRule(static_cast<const Stage&>(*part), name)
-                                     : separationRule(static_cast<const BoosterSet&>(*part), name);
-    if (now == wanted)
-        return false;
-    const SeparationRule own = stage ? separationRule(static_cast<const Stage&>(*part), std::string())
-                                     : separationRule(static_cast<const BoosterSet&>(*part), std::string());
     refuse({});
-    const ComponentPath path = r.path;
-    return editConfigurations(doc_,
-                              tr("Separation of %1 in %2").arg(QString::fromStdString(part->name()),
-                                                                QString::fromStdString(name)),
-                              [&](Design& d) {
-                                  Component* p = componentAt(*d.rocket, path);
-                                  auto* rules = !p ? nullptr
-                                                : stage ? &static_cast<Stage*>(p)->configurationSeparations
-                                                        : &static_cast<BoosterSet*>(p)->configurationSeparations;
-                                  if (!rules)
-                                      return false;
-                                  if (wanted == own)
-                                      rules->erase(name);  // the part's own rule: as built
-                                  else
-                                      (*rules)[name] = wanted;
-                                  return true;
-                              });
+    return putRule(doc_, rowPath(row), name, wanted, separationOf(part, name), separationOf(part, std::string()),
+                   tr("Separation of %1 in %2").arg(QString::fromStdString(part.name()), selectedConfiguration()),
+                   configurationSeparationsOf);
+}
+
+bool MotorConfigurationsDialog::setDeployment(int row, int deployEvent, double altitude_m, double delay_s)
+{
+    if (!acceptsRule(row, true, deployEvent, delay_s, altitude_m))
+        return false;
+    const auto& part = static_cast<const RecoveryDevice&>(*doc_->component(rowPath(row)));
+    const std::string name = selectedConfiguration().toStdString();
+    const Deployment wanted{static_cast<DeployEvent>(deployEvent), altitude_m, delay_s};
+    refuse({});
+    return putRule(doc_, rowPath(row), name, wanted, deploymentOf(part, name), deploymentOf(part, std::string()),
+                   tr("Deployment of %1 in %2").arg(QString::fromStdString(part.name()), selectedConfiguration()),
+                   configurationDeploymentsOf);
 }
 
 void MotorConfigurationsDialog::chooseMotor(int row)

@@ -7,9 +7,11 @@
 // configuration is chosen from the motor library filtered to its bore (MotorBrowser), made
 // empty, or left "as built" (no entry: the mount's own motor); its ejection delay, plugging and,
 // for a stage, ignition event and delay follow; last, how each stage below the uppermost and each
-// booster set separates in it (Stage / BoosterSet::configurationSeparations: event and delay, "as
-// built" while it equals the part's own). The aft-most stage that flies burns the
-// simulation's motor (Motor menu / Simulations tab), so its row says so and holds no entry.
+// booster set separates in it (Stage / BoosterSet::configurationSeparations: event and delay) and,
+// in a row of its own under its stage or set, how each recovery device deploys in it
+// (RecoveryDevice::configurationDeployments: event, delay and altitude, in the same columns);
+// either is "as built" (no entry) while it equals the part's own. The aft-most stage that flies
+// burns the simulation's motor (Motor menu / Simulations tab), so its row says so and holds no entry.
 // Every edit is one undo step (SetConfigurationsCommand); rename and remove go through core's
 // renameConfiguration / removeConfiguration, which reach every mount and simulation.
 #include "DesignDocument.h"
@@ -36,8 +38,10 @@ public:
     // Shows the one editor of `parent`'s window (made on first use, kept while the window is).
     static MotorConfigurationsDialog* showFor(DesignDocument* doc, QWidget* parent);
 
+    // SeparationCol and SeparationDelayCol hold a stage's or booster set's separation and a
+    // recovery device's deployment (event, delay); DeployAltitudeCol a recovery device's altitude.
     enum Column { MountCol = 0, FliesCol, MotorCol, DelayCol, PluggedCol, IgnitionCol, IgnitionDelayCol,
-                  SeparationCol, SeparationDelayCol, ColumnCount };
+                  SeparationCol, SeparationDelayCol, DeployAltitudeCol, ColumnCount };
     QListWidget* list() const { return list_; }
     QTableWidget* mountTable() const { return table_; }
     // Why the last edit was refused (a name taken or empty, every stage switched off); empty if
@@ -53,8 +57,8 @@ public:
     bool selectConfiguration(const QString& name);
     QString selectedConfiguration() const;
 
-    // The rows of the table (in tree order: each stage, then the sets inside it), and the part
-    // each row is for.
+    // The rows of the table (in tree order: each stage, then the sets and recovery devices inside
+    // it), and the part each row is for.
     int rowCount() const { return static_cast<int>(rows_.size()); }
     ComponentPath rowPath(int row) const;
     int rowOf(const ComponentPath& part) const;
@@ -69,19 +73,37 @@ public:
     // How the row's stage (not the uppermost) or booster set separates in the selected
     // configuration (SeparationEvent as int), one undo step; the part's own rule removes the entry.
     bool setSeparation(int row, int separationEvent, double delay_s);
+    // How the row's recovery device deploys in the selected configuration (DeployEvent as int),
+    // one undo step; its own deployment removes the entry. False (nothing changes) for a value
+    // out of the device's own ranges, another row or a device whose stage does not fly.
+    bool setDeployment(int row, int deployEvent, double altitude_m, double delay_s);
 
 private:
     struct Row {
         ComponentPath path;
         bool stage = false;
         bool booster = false;
+        bool recovery = false;  // a parachute or streamer: its deployment only
         bool hasMount = false;
         ComponentPath mount;  // the tube the motor goes in
     };
     void refresh();
     void refreshTable();
     void fillRow(int r);
-    void fillSeparation(int r, bool flies);
+    // The event rule a row edits in the selected configuration (a separation or a deployment)
+    // as its columns show it, with the part's own properties that give its choices and ranges
+    // (altitudeP -1: none); none for a row without one or a part that does not fly in it.
+    struct RuleView {
+        int eventP, delayP, altitudeP;
+        int event;
+        double delay_s, altitude_m;
+    };
+    std::optional<RuleView> ruleView(int row) const;
+    // Whether the row takes that rule: it has one of that kind, every value in the part's ranges.
+    bool acceptsRule(int row, bool deployment, int event, double delay_s, double altitude_m) const;
+    void fillRule(int r);
+    // Whether the part and every stage and booster set holding it fly in the selected configuration.
+    bool flies(const ComponentPath& path) const;
     void chooseMotor(int row);
     void askName(const QString& title, bool duplicate);
     // The state a row's edit starts from: the mount's entry, or its own motor as built.

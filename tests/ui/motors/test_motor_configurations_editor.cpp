@@ -2,9 +2,10 @@
 // bundled two-stage example (booster: the simulation's K550W; sustainer: its own J350W):
 //  - the list: add, rename, duplicate, remove, each one undo step; empty and taken names refused;
 //    rename and remove reach the mounts' entries and the simulations that fly the configuration;
-//  - the table: one row per stage; the aft-most stage that flies says it burns the simulation's
-//    motor; switching the booster off makes the sustainer that stage; not every stage can go;
-//    a mount's motor, delay, plugging and ignition in a configuration, each one undo step;
+//  - the table: one row per stage and per recovery device; the aft-most stage that flies says it
+//    burns the simulation's motor; switching the booster off makes the sustainer that stage; not
+//    every stage can go; a mount's motor, delay, plugging and ignition, a stage's separation and a
+//    recovery device's deployment in a configuration, each one undo step;
 //  - the Simulations tab's choice of the configuration a simulation flies (and that activating a
 //    simulation flies its configuration);
 //  - the stability panel's configuration choice. References: "Sustainer only" against core's
@@ -12,6 +13,7 @@
 //    rocket by hand) with the simulation's motor's launch mass at the sustainer's mount (placed
 //    as test_live_stability places it); a sustainer motor swapped in a configuration against the
 //    hand sum: the as-built mass - J350W's launch mass + I600R's.
+#include "ComponentNamed.h"
 #include "DesignDocument.h"
 #include "commands/RenameComponentCommand.h"
 #include "MainWindow.h"
@@ -27,10 +29,12 @@
 #include "motor/ResolveMotor.h"
 #include "motors/MotorBrowser.h"
 #include "motors/MotorConfigurationsDialog.h"
+#include "widgets/QuantityField.h"
 
 #include <QAction>
 #include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QPushButton>
@@ -151,7 +155,9 @@ private slots:
         openTwoStage(doc);
         MotorConfigurationsDialog dialog(&doc);
         QVERIFY(dialog.addConfiguration("Sustainer only"));
-        QCOMPARE(dialog.rowCount(), 2);  // the two stages; the example has no pod or booster set
+        // The two stages and the three parachutes (main and drogue in the sustainer, one in the
+        // booster); the example has no pod or booster set.
+        QCOMPARE(dialog.rowCount(), 5);
         const int sustainer = dialog.rowOf({0}), booster = dialog.rowOf({1});
         QVERIFY(sustainer >= 0 && booster >= 0);
         const QTableWidget* t = dialog.mountTable();
@@ -259,6 +265,100 @@ private slots:
         // A stage that does not fly takes none.
         QVERIFY(dialog.setFlies(booster, false));
         QVERIFY(!dialog.setSeparation(booster, static_cast<int>(other), 0));
+    }
+
+    void deploymentPerConfiguration()
+    {
+        // A recovery device's deployment in a configuration, in its own row and the separation's
+        // columns (event, delay) plus the altitude: an entry on the device, one undo step; its own
+        // deployment (as built) removes the entry; values outside the device's own ranges are
+        // refused; configuredDesign deploys by it; a duplicate of the configuration carries it.
+        DesignDocument doc;
+        openTwoStage(doc);
+        MotorConfigurationsDialog dialog(&doc);
+        QVERIFY(dialog.addConfiguration("Low main"));
+        auto device = [&doc](const char* name) -> const RecoveryDevice& {
+            return static_cast<const RecoveryDevice&>(*test::componentNamed(doc.rocket(), name));
+        };
+        const int main = dialog.rowOf(pathOf(device("Main 60 in")));
+        const int drogue = dialog.rowOf(pathOf(device("Drogue 18 in")));
+        const int boosterChute = dialog.rowOf(pathOf(device("Booster chute 36 in")));
+        QVERIFY(main >= 0 && drogue >= 0 && boosterChute >= 0);
+        const QTableWidget* t = dialog.mountTable();
+        // The example's own: main at 250 m on the way down, drogue at apogee + 1 s.
+        auto eventBox = [t](int row) {
+            return qobject_cast<QComboBox*>(t->cellWidget(row, MotorConfigurationsDialog::SeparationCol));
+        };
+        auto altitudeField = [t](int row) {
+            return qobject_cast<QuantityField*>(t->cellWidget(row, MotorConfigurationsDialog::DeployAltitudeCol));
+        };
+        QVERIFY(eventBox(main) && altitudeField(main) && eventBox(drogue) && altitudeField(drogue));
+        QCOMPARE(eventBox(main)->currentIndex(), static_cast<int>(DeployEvent::Altitude));
+        QCOMPARE(altitudeField(main)->value(), 250.0);
+        QVERIFY(altitudeField(main)->isEnabled());
+        QCOMPARE(eventBox(drogue)->currentIndex(), static_cast<int>(DeployEvent::Apogee));
+        QVERIFY(!altitudeField(drogue)->isEnabled());  // kept, used only "at altitude"
+        QVERIFY(!t->cellWidget(main, MotorConfigurationsDialog::MotorCol));  // no motor in a chute's row
+        QVERIFY(!dialog.setMotor(main, "AeroTech:I600R"));
+        QVERIFY(!dialog.setSeparation(main, static_cast<int>(SeparationEvent::Burnout), 0));
+
+        const int steps = doc.undoStack()->count();
+        QVERIFY(dialog.setDeployment(main, static_cast<int>(DeployEvent::Altitude), 150, 0));
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        const Deployment low{DeployEvent::Altitude, 150, 0};
+        QCOMPARE(device("Main 60 in").configurationDeployments.size(), size_t(1));
+        QVERIFY(device("Main 60 in").configurationDeployments.at("Low main") == low);
+        QCOMPARE(device("Main 60 in").deployAltitude_m(), 250.0);  // its own is untouched
+        QCOMPARE(altitudeField(main)->value(), 150.0);
+        // The same again, and values outside the device's ranges: no step.
+        QVERIFY(!dialog.setDeployment(main, static_cast<int>(DeployEvent::Altitude), 150, 0));
+        QVERIFY(!dialog.setDeployment(main, static_cast<int>(DeployEvent::Altitude), -1, 0));
+        QVERIFY(!dialog.setDeployment(main, static_cast<int>(DeployEvent::Altitude), std::nan(""), 0));
+        QVERIFY(!dialog.setDeployment(main, static_cast<int>(DeployEvent::Never) + 1, 150, 0));
+        QVERIFY(!dialog.setDeployment(main, static_cast<int>(DeployEvent::Apogee), 150, -1));
+        QVERIFY(!dialog.setDeployment(dialog.rowOf({0}), static_cast<int>(DeployEvent::Apogee), 150, 0));
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+
+        // Through the row's widgets: the drogue at ejection (its delay and altitude as shown),
+        // then the main's altitude typed in.
+        choose(eventBox(drogue), static_cast<int>(DeployEvent::Ejection));
+        QCOMPARE(doc.undoStack()->count(), steps + 2);
+        QVERIFY((device("Drogue 18 in").configurationDeployments.at("Low main") == Deployment{DeployEvent::Ejection, 200, 1}));
+        QuantityField* typed = altitudeField(main);
+        typed->lineEdit()->selectAll();
+        QTest::keyClicks(typed->lineEdit(), "120 m");
+        QTest::keyClick(typed->lineEdit(), Qt::Key_Return);
+        QCOMPARE(doc.undoStack()->count(), steps + 3);
+        QVERIFY((device("Main 60 in").configurationDeployments.at("Low main") == Deployment{DeployEvent::Altitude, 120, 0}));
+
+        // The flown design deploys by them.
+        Design flown = doc.design();
+        flown.configuration = "Low main";
+        const Design c = configuredDesign(flown);
+        const auto& flownMain = static_cast<const RecoveryDevice&>(*test::componentNamed(*c.rocket, "Main 60 in"));
+        const auto& flownDrogue = static_cast<const RecoveryDevice&>(*test::componentNamed(*c.rocket, "Drogue 18 in"));
+        QCOMPARE(flownMain.deployAltitude_m(), 120.0);
+        QVERIFY(flownMain.deployEvent() == DeployEvent::Altitude);
+        QVERIFY(flownDrogue.deployEvent() == DeployEvent::Ejection);
+        QCOMPARE(flownDrogue.deployDelay_s(), 1.0);
+
+        // A duplicate of the configuration carries its deployments.
+        QVERIFY(dialog.duplicateSelected("Low main copy"));
+        QVERIFY((device("Main 60 in").configurationDeployments.at("Low main copy") == Deployment{DeployEvent::Altitude, 120, 0}));
+        doc.undoStack()->undo();
+        QVERIFY(dialog.selectConfiguration("Low main"));
+
+        // Its own deployment is "as built": the entry goes; undo brings it back.
+        QVERIFY(dialog.setDeployment(main, static_cast<int>(DeployEvent::Altitude), 250, 0));
+        QVERIFY(device("Main 60 in").configurationDeployments.empty());
+        doc.undoStack()->undo();
+        QVERIFY((device("Main 60 in").configurationDeployments.at("Low main") == Deployment{DeployEvent::Altitude, 120, 0}));
+
+        // A device in a stage that does not fly takes none.
+        QVERIFY(eventBox(boosterChute));
+        QVERIFY(dialog.setFlies(dialog.rowOf({1}), false));
+        QVERIFY(!eventBox(boosterChute));
+        QVERIFY(!dialog.setDeployment(boosterChute, static_cast<int>(DeployEvent::Apogee), 200, 3));
     }
 
     void renamingAStageKeepsItSwitchedOff()
