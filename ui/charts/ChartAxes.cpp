@@ -1,12 +1,13 @@
 #include "charts/ChartAxes.h"
 
+#include "charts/ChartColours.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QScatterSeries>
 #include <QValueAxis>
 
 #include <cmath>
-#include <iterator>
 
 namespace loft::ui {
 
@@ -38,18 +39,9 @@ QScatterSeries* makeLaunchSiteSeries()
     site->setName(QObject::tr("Launch site"));
     site->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
     site->setMarkerSize(10);
-    site->setColor(QColor(30, 30, 30));
+    site->setColor(chartColour(ChartColour::LaunchSite));
     site->append(0, 0);
     return site;
-}
-
-QColor branchColour(size_t k)
-{
-    // Apart from the charts' other colours: the main branch's blue, the profile's green and
-    // orange curves, the ellipses' green, orange and red.
-    static const QColor colours[] = {QColor(142, 36, 170), QColor(0, 121, 107), QColor(121, 85, 72),
-                                     QColor(216, 27, 96), QColor(158, 157, 36), QColor(84, 110, 122)};
-    return colours[k % std::size(colours)];
 }
 
 QValueAxis* makeValueAxis(const QString& title, double lo, double hi, int ticks)

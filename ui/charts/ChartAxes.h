@@ -2,10 +2,7 @@
 // Value axes with "nice" limits and ticks: the range [lo, hi] widened to multiples of a step of
 // 1, 2 or 5 times a power of ten, giving about `ticks` intervals, with ticks anchored at zero so
 // that 0 is always a grid line when it is in range.
-#include <QColor>
 #include <QString>
-
-#include <cstddef>
 
 class QChart;
 class QChartView;
@@ -22,9 +19,6 @@ QValueAxis* makeValueAxis(const QString& title, double lo, double hi, int ticks 
 // The launch site as a black square at the origin, as the ground track and the dispersion chart
 // both show it.
 QScatterSeries* makeLaunchSiteSeries();
-// The colour of separated branch k (FlightResult::branches, MonteCarloResult::branchNames order)
-// in every chart that shows a staged flight's branches: none of them the main branch's blue.
-QColor branchColour(size_t k);
 
 // A new chart that is filled while detached and replaces the view's chart on install() (or at
 // the end of the scope): adding series and axes to a chart that is on screen re-lays it out

@@ -3,6 +3,7 @@
 #include "calibration/FlightComparison.h"
 
 #include "charts/ChartAxes.h"
+#include "charts/ChartColours.h"
 #include "charts/EqualAspectChartView.h"
 #include "charts/ExplorableChartView.h"
 #include "charts/SeriesThinning.h"
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 namespace loft::ui {
 
@@ -125,18 +127,20 @@ QList<QPointF> decimate(const QList<QPointF>& pts, int maxPoints)
     return out;
 }
 
+// Each kind of event marker and its colour's role in the palette (charts/ChartColours.h); a
+// deployment's is its recovery device's (deploymentColour).
 struct EventStyle {
     const char* type;
     const char* label;
-    QColor color;
+    std::optional<ChartColour> colour;
 };
 const EventStyle kEvents[] = {
-    {"ignition", QT_TRANSLATE_NOOP("FlightCharts", "Ignition"), QColor(255, 170, 0)},
-    {"burnout", QT_TRANSLATE_NOOP("FlightCharts", "Burnout"), QColor(230, 120, 0)},
-    {"separation", QT_TRANSLATE_NOOP("FlightCharts", "Separation"), QColor(90, 90, 90)},
-    {"apogee", QT_TRANSLATE_NOOP("FlightCharts", "Apogee"), QColor(200, 30, 30)},
-    {"deployment", QT_TRANSLATE_NOOP("FlightCharts", "Deployment"), QColor(120, 40, 170)},
-    {"ground_hit", QT_TRANSLATE_NOOP("FlightCharts", "Ground hit"), QColor(60, 60, 60)},
+    {"ignition", QT_TRANSLATE_NOOP("FlightCharts", "Ignition"), ChartColour::Ignition},
+    {"burnout", QT_TRANSLATE_NOOP("FlightCharts", "Burnout"), ChartColour::Burnout},
+    {"separation", QT_TRANSLATE_NOOP("FlightCharts", "Separation"), ChartColour::Separation},
+    {"apogee", QT_TRANSLATE_NOOP("FlightCharts", "Apogee"), ChartColour::Apogee},
+    {"deployment", QT_TRANSLATE_NOOP("FlightCharts", "Deployment"), std::nullopt},
+    {"ground_hit", QT_TRANSLATE_NOOP("FlightCharts", "Ground hit"), ChartColour::GroundHit},
 };
 
 } // namespace
@@ -333,7 +337,7 @@ void FlightCharts::buildProfile()
     QLineSeries* altitude = columnSeries(t, alt, branchLabel(tr("Altitude"), result_.branchName));
     QLineSeries* velocity = vz >= 0 ? columnSeries(t, vz, tr("Vertical velocity")) : nullptr;
     QLineSeries* accel = az >= 0 ? columnSeries(t, az, tr("Vertical acceleration")) : nullptr;
-    altitude->setPen(QPen(QColor(25, 90, 170), 2));
+    altitude->setPen(QPen(chartColour(ChartColour::MainCurve), 2));
     chart->addSeries(altitude);
     // Three curves and up to six kinds of event: one legend entry a line, on the right, where
     // every name fits (below the chart they were elided to "Depl...").
@@ -362,9 +366,9 @@ void FlightCharts::buildProfile()
         branchAltitudes.push_back(s);
     }
     if (velocity)
-        velocity->setPen(QPen(QColor(40, 150, 70), 1.6));
+        velocity->setPen(QPen(chartColour(ChartColour::Velocity), 1.6));
     if (accel)
-        accel->setPen(QPen(QColor(200, 120, 30), 1.3));
+        accel->setPen(QPen(chartColour(ChartColour::Acceleration), 1.3));
     auto* xAxis = addAxis(chart.chart(), Qt::AlignBottom, axisTitle(cols[static_cast<size_t>(t)]), time.lo, time.hi);
     auto* yLeft = addAxis(chart.chart(), Qt::AlignLeft, axisTitle(cols[static_cast<size_t>(alt)]), left.lo, left.hi);
     attach(altitude, xAxis, yLeft);
@@ -388,8 +392,8 @@ void FlightCharts::buildProfile()
         }
         measuredAltitude->replace(decimate(pz, FlightCharts::kMaxPoints));
         measuredVelocity->replace(decimate(pv, FlightCharts::kMaxPoints));
-        measuredAltitude->setPen(QPen(QColor(25, 90, 170), 1.6, Qt::DashLine));
-        measuredVelocity->setPen(QPen(QColor(40, 150, 70), 1.3, Qt::DashLine));
+        measuredAltitude->setPen(QPen(chartColour(ChartColour::MainCurve), 1.6, Qt::DashLine));
+        measuredVelocity->setPen(QPen(chartColour(ChartColour::Velocity), 1.3, Qt::DashLine));
         chart->addSeries(measuredAltitude);
         attach(measuredAltitude, xAxis, yLeft);
         chart->addSeries(measuredVelocity);
@@ -415,8 +419,6 @@ void FlightCharts::buildProfile()
     // legend entry per kind of event, and per recovery device for deployments (drogue and main
     // each in a colour of their own).
     const DisplayUnit ua = columnUnit(cols[static_cast<size_t>(alt)]);
-    const QColor deploymentColours[] = {QColor(120, 40, 170), QColor(0, 140, 150), QColor(210, 50, 140),
-                                        QColor(110, 110, 20)};
     for (const EventStyle& style : kEvents) {
         std::vector<std::string> groups{std::string()};
         if (std::strcmp(style.type, "deployment") == 0) {
@@ -427,7 +429,7 @@ void FlightCharts::buildProfile()
         }
         for (size_t g = 0; g < groups.size(); ++g) {
             const bool perDevice = !groups[g].empty();
-            const QColor colour = perDevice ? deploymentColours[g % std::size(deploymentColours)] : style.color;
+            const QColor colour = style.colour ? chartColour(*style.colour) : deploymentColour(g);
             const QString label = perDevice ? tr("%1: %2").arg(tr(style.label), QString::fromStdString(groups[g]))
                                             : tr(style.label);
             QScatterSeries* dots = nullptr;
@@ -469,7 +471,7 @@ void FlightCharts::buildGroundTrack()
         return;
     const auto& cols = FlightTimeSeries::columns();
     QLineSeries* track = columnSeries(e, n, branchLabel(tr("Track"), result_.branchName));
-    track->setPen(QPen(QColor(25, 90, 170), 2));
+    track->setPen(QPen(chartColour(ChartColour::MainCurve), 2));
     chart->addSeries(track);
     QScatterSeries* site = makeLaunchSiteSeries();
     const DisplayUnit ud = columnUnit(cols[static_cast<size_t>(e)]);
@@ -482,7 +484,7 @@ void FlightCharts::buildGroundTrack()
         chart->addSeries(landing);
     };
     chart->addSeries(site);
-    addLanding(result_.branchName, result_.landingEast_m, result_.landingNorth_m, QColor(200, 30, 30));
+    addLanding(result_.branchName, result_.landingEast_m, result_.landingNorth_m, chartColour(ChartColour::Landing));
     // One scale on both axes so that the track's shape is true.
     // (QRectF::united ignores empty rectangles, so the bounds are collected by hand.)
     auto [xr, yr] = boundsWithOrigin(track);
@@ -518,7 +520,7 @@ void FlightCharts::buildDownrange()
         return;
     const auto& cols = FlightTimeSeries::columns();
     QLineSeries* s = columnSeries(d, alt, tr("Trajectory"));
-    s->setPen(QPen(QColor(25, 90, 170), 2));
+    s->setPen(QPen(chartColour(ChartColour::MainCurve), 2));
     chart->addSeries(s);
     chart->legend()->hide();
     const auto [x, y] = boundsWithOrigin(s);
@@ -536,7 +538,7 @@ void FlightCharts::buildCustom()
         return;
     chart->setTitle(tr("%1 against %2").arg(tr(cols[static_cast<size_t>(yc)].label), tr(cols[static_cast<size_t>(xc)].label)));
     QLineSeries* s = columnSeries(xc, yc, tr(cols[static_cast<size_t>(yc)].label));
-    s->setPen(QPen(QColor(25, 90, 170), 2));
+    s->setPen(QPen(chartColour(ChartColour::MainCurve), 2));
     chart->addSeries(s);
     Range x, y;
     for (const QPointF& p : s->points()) {
@@ -551,7 +553,7 @@ void FlightCharts::buildCustom()
         return;
     }
     QLineSeries* s2 = columnSeries(xc, y2, tr(cols[static_cast<size_t>(y2)].label));
-    s2->setPen(QPen(QColor(200, 90, 20), 1.6));
+    s2->setPen(QPen(chartColour(ChartColour::SecondColumn), 1.6));
     chart->addSeries(s2);
     Range r2;
     r2.add(s2);

@@ -2,6 +2,7 @@
 
 #include "util/Angles.h"
 #include "charts/ChartAxes.h"
+#include "charts/ChartColours.h"
 #include "charts/EqualAspectChartView.h"
 #include "widgets/UnitSystem.h"
 
@@ -41,7 +42,9 @@ void showDispersion(QChartView* view, const MonteCarloResult* r)
     auto* points = new QScatterSeries;
     points->setName(QObject::tr("Landings"));
     points->setMarkerSize(5);
-    points->setColor(QColor(25, 90, 170, 150));
+    QColor landings = chartColour(ChartColour::MainCurve);
+    landings.setAlpha(150);
+    points->setColor(landings);
     points->setBorderColor(Qt::transparent);
     double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
     auto extend = [&](double x, double y) {
@@ -82,7 +85,8 @@ void showDispersion(QChartView* view, const MonteCarloResult* r)
     const auto sigmaLabel = [](const LandingEllipse& e) {
         return QObject::tr("%1\u03c3 (%2 %)").arg(e.sigma, 0, 'g', 2).arg(e.probability * 100, 0, 'f', 1);
     };
-    const QColor ellipseColors[] = {QColor(46, 125, 50), QColor(230, 120, 0), QColor(198, 40, 40)};
+    const QColor ellipseColors[] = {chartColour(ChartColour::EllipseInner), chartColour(ChartColour::EllipseMiddle),
+                                    chartColour(ChartColour::EllipseOuter)};
     int k = 0;
     for (const LandingEllipse& e : r->ellipses)
         addEllipse(e, sigmaLabel(e), QPen(ellipseColors[std::min(k++, 2)], 1.8));

@@ -3,8 +3,11 @@
 // branch, named in the legend, with the ignition and separation marked; the dispersion chart
 // draws every branch's landings (one point per run in which it landed) and its three ellipses.
 // The references are the core results the charts are given: a branch missing, or drawn from
-// another branch's rows, fails the counts.
+// another branch's rows, fails the counts. A branch's curve differs in colour from every event
+// marker and curve beside it (CIE76 Delta E, tests/support/ColourDifference.h).
+#include "ColourDifference.h"
 #include "UiTestSupport.h"
+#include "charts/ChartColours.h"
 #include "charts/EqualAspectChartView.h"
 #include "flight/FlightCharts.h"
 #include "io/LoftFile.h"
@@ -13,6 +16,8 @@
 
 #include <QChart>
 #include <QLegendMarker>
+#include <QLineSeries>
+#include <QScatterSeries>
 #include <QXYSeries>
 #include <QtTest>
 
@@ -97,6 +102,42 @@ private slots:
         QCOMPARE(charts.pointCount(FlightCharts::GroundTrack, "Landing: Sustainer"), 1);
         QCOMPARE(charts.pointCount(FlightCharts::GroundTrack, "Landing: Booster"), 1);
         QVERIFY(inLegend(charts.view(FlightCharts::GroundTrack), "Track: Booster"));
+    }
+
+    void aBranchIsNotTakenForAMarker()
+    {
+        // The booster's curve against every event marker of the profile (the sustainer's
+        // drogue and main deployments among them; the booster's was the drogue's purple) and
+        // against the sustainer's curves: apart by the palette's least difference
+        // (charts/ChartColours.h), in CIE76 Delta E.
+        SimulationControl control;
+        control.recordSeries = true;
+        const FlightResult f = simulateFlight(makeFlightSetup(resolveDesign(twoStage())), control);
+        QVERIFY(f.ok());
+        FlightCharts charts;
+        charts.resize(1200, 800);
+        charts.setResult(&f);
+        QColor booster;
+        std::vector<std::pair<QString, QColor>> others;
+        int deployments = 0;
+        for (QAbstractSeries* s : charts.view(FlightCharts::Profile)->chart()->series()) {
+            if (s->name() == "Altitude: Booster")
+                booster = static_cast<QXYSeries*>(s)->pen().color();
+            else if (auto* dots = qobject_cast<QScatterSeries*>(s))
+                others.emplace_back(s->name(), dots->color());
+            else if (auto* line = qobject_cast<QLineSeries*>(s); line && !s->name().endsWith(" line"))
+                others.emplace_back(s->name(), line->pen().color());
+            deployments += s->name().startsWith("Deployment: ") && qobject_cast<QScatterSeries*>(s);
+        }
+        QVERIFY(booster.isValid());
+        QVERIFY2(deployments >= 2, "the sustainer's drogue and main");
+        QVERIFY(others.size() >= 6);
+        for (const auto& [name, colour] : others) {
+            const double d = test::colourDifference(booster, colour);
+            QVERIFY2(d >= kMinColourDifference, qPrintable(QString("the booster (%1) and %2 (%3): Delta E %4")
+                                                               .arg(booster.name(), name, colour.name())
+                                                               .arg(d, 0, 'f', 1)));
+        }
     }
 
     void dispersionChartShowsEveryBranch()
