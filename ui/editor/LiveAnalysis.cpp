@@ -13,6 +13,7 @@
 #include <QElapsedTimer>
 
 #include <cmath>
+#include <optional>
 
 namespace loft::ui {
 
@@ -157,14 +158,17 @@ void LiveAnalysis::recompute()
         const Motor* aftMotor = configurationMotor(&motorError);
         if (!motorError.isEmpty())
             throw InputError({"", 0, "motor"}, motorError.toStdString());
+        const auto shown = [](const Motor& m, const MotorMountInfo& mount) {
+            return DesignAnalysis::ShownMotor{QString::fromStdString(m.designation), motorForeX(mount, m), m.length_m,
+                                              0.5 * m.diameter_m};
+        };
+        std::optional<DesignAnalysis::ShownMotor> aftShown;
         if (const Motor* m = aftMotor) {
             const MotorMountInfo mount = findDesignMotorMount(rocket);
             if (mount.found) {
                 a.hasMotor = true;
                 a.motorName = QString::fromStdString(m->designation);
-                a.motorLength_m = m->length_m;
-                a.motorRadius_m = 0.5 * m->diameter_m;
-                a.motorForeX_m = motorForeX(mount, *m);
+                aftShown = shown(*m, mount);
                 a.motorMass = motorMassInMount(*m, mount, 0);  // every copy of a cluster
                 motorPtr = &a.motorMass;
             }
@@ -191,6 +195,12 @@ void LiveAnalysis::recompute()
             for (size_t i = 0; i + 1 < rocket.childCount(); ++i)
                 upper.push_back(doc_->stageMotor(i));
         }
+        for (size_t i = 0; i < upper.size() && i + 1 < rocket.childCount(); ++i)
+            if (const Motor* m = upper[i])
+                if (const MotorMountInfo mount = findMotorMount(*rocket.child(i)); mount.found)
+                    a.motors.push_back(shown(*m, mount));
+        if (aftShown)
+            a.motors.push_back(*aftShown);
         a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0);
         if (!a.stacks.empty() && a.stacks.front().error.empty())
             a.stability = a.stacks.front().report;

@@ -50,10 +50,17 @@ struct DesignAnalysis {
     // one-stage rocket.
     std::vector<StackStability> stacks;
     std::vector<InternalPart> internals;
-    bool hasMotor = false;
-    QString motorName;
-    double motorForeX_m = 0, motorLength_m = 0, motorRadius_m = 0;
+    bool hasMotor = false;     // the aft-most stage's (the simulation's) motor is loaded
+    QString motorName;         // its designation
     MassProperties motorMass;  // at ignition, about the nose tip
+    // Every stage's motor as the profile draws it, each in its stage's mount (motorForeX, as the
+    // flight places it), positions in the shown configuration's rocket: the upper stages' own
+    // (StackStability's), fore to aft, then the aft-most stage's.
+    struct ShownMotor {
+        QString name;
+        double foreX_m = 0, length_m = 0, radius_m = 0;
+    };
+    std::vector<ShownMotor> motors;
     double mach = 0.3;
 };
 

@@ -29,25 +29,40 @@ double maxFinExtent(const RocketGeometry& g)
             e = std::max({e, pod.radialDistance_m + s.foreRadius_m, pod.radialDistance_m + s.aftRadius_m});
         for (const auto& f : pod.fins)
             e = std::max(e, pod.radialDistance_m + f.bodyRadius_m + f.planform.span_m);
+        for (const auto& t : pod.tubeFins)
+            e = std::max(e, pod.radialDistance_m + t.axisDistance_m() + t.outerRadius_m);
     }
     for (const auto& t : g.tubeFins)
         e = std::max(e, t.axisDistance_m() + t.outerRadius_m);
     return e;
 }
 
-// Tube k of a set at roll angle angle + 2 pi k / n from the top: seen from the side its axis
-// is d cos(phi) above the rocket's; the ones turned away are lighter and drawn first.
-void drawTubeFins(QPainter& p, const Frame& f, const RocketGeometry& g)
+// The side view is seen from roll angle 270 degrees (the aft view's left, which puts the nose on
+// the left): a fin, tube or pod instance at roll angle phi is nearer the viewer than the axis it
+// sits on when sin(phi) < 0. Each is drawn in the pass its depth gives: Behind before the body
+// it sits on (the body covers it), Front after it (it covers the body).
+enum class Pass { Behind, Front };
+Pass passOf(double phi)
+{
+    return std::sin(phi) < -1e-9 ? Pass::Front : Pass::Behind;
+}
+
+// Tube k of a set at roll angle roll + angle + 2 pi k / n from the top (`roll`: the pod instance's
+// it sits on): seen from the side its axis is d cos(phi) above the axis of the body it sits on
+// (which lies `axis` above the rocket's); the ones turned away are lighter and drawn first.
+void drawTubeFins(QPainter& p, const Frame& f, const std::vector<TubeFinGeometry>& tubes, Pass pass,
+                  double axis = 0, double roll = 0)
 {
     p.setPen(QPen(QColor(40, 50, 70), 1.2));
-    for (const auto& t : g.tubeFins) {
+    for (const auto& t : tubes) {
         const int n = std::max(1, t.count);
         std::vector<double> phis;
         for (int k = 0; k < n; ++k)
-            phis.push_back(t.angle_rad + 2 * M_PI * k / n);
+            if (const double phi = roll + t.angle_rad + 2 * M_PI * k / n; passOf(phi) == pass)
+                phis.push_back(phi);
         std::sort(phis.begin(), phis.end(), [](double a, double b) { return std::sin(a) * std::sin(a) > std::sin(b) * std::sin(b); });
         for (double phi : phis) {
-            const double y = t.axisDistance_m() * std::cos(phi);
+            const double y = axis + t.axisDistance_m() * std::cos(phi);
             const int shade = static_cast<int>(170 + 60 * std::abs(std::sin(phi)));
             p.setBrush(QColor(shade - 40, shade - 20, shade));
             p.drawRect(QRectF(f.at(t.x_m, y + t.outerRadius_m), f.at(t.x_m + t.length_m, y - t.outerRadius_m)));
@@ -84,19 +99,37 @@ void drawBody(QPainter& p, const Frame& f, const std::vector<BodySegment>& body,
 
 // Fin k of a set at roll angle roll + rotation_rad + 2 pi k / n from the top (`roll`: the pod
 // instance's it sits on) shows its span times |cos| of that angle, on the body whose axis lies
-// `axis` above the rocket's.
-void drawFins(QPainter& p, const Frame& f, const std::vector<FinGeometry>& fins, double axis = 0, double roll = 0)
+// `axis` above the rocket's, drawn in the Behind pass: its root on the body's outline, none of it
+// over the body. A fin seen edge-on (its projected span less than its thickness) shows its
+// thickness along its chords: over the body when it points at the viewer (the Front pass), behind
+// it otherwise.
+void drawFins(QPainter& p, const Frame& f, const std::vector<FinGeometry>& fins, Pass pass, double axis = 0,
+              double roll = 0)
 {
     p.setPen(QPen(QColor(40, 50, 70), 1.4));
     for (const auto& fin : fins) {
         const int n = std::max(1, fin.count);
         const double rotation = std::isfinite(fin.rotation_rad) ? fin.rotation_rad : 0.0;
         for (int k = 0; k < n; ++k) {
-            const double c = std::cos(roll + rotation + 2 * M_PI * k / n);
-            if (std::abs(c) < 1e-3) {
-                // Edge-on: a fin pointing at the viewer shows as its root line.
+            const double phi = roll + rotation + 2 * M_PI * k / n;
+            const double c = std::cos(phi);
+            if (std::abs(c) * fin.planform.span_m <= fin.thickness_m || std::abs(c) < 1e-3) {
+                if (passOf(phi) != pass || fin.planform.points.empty())
+                    continue;
+                double x0 = INFINITY, x1 = -INFINITY;
+                for (const auto& pt : fin.planform.points) {
+                    x0 = std::min(x0, pt.first);
+                    x1 = std::max(x1, pt.first);
+                }
+                const double r0 = c * fin.bodyRadius_m, r1 = c * (fin.bodyRadius_m + fin.planform.span_m);
+                const double half = 0.5 * fin.thickness_m * std::abs(std::sin(phi));
+                p.setBrush(QColor(130, 150, 170));
+                p.drawRect(QRectF(f.at(fin.xRootLeadingEdge_m + x0, axis + std::max(r0, r1) + half),
+                                  f.at(fin.xRootLeadingEdge_m + x1, axis + std::min(r0, r1) - half)));
                 continue;
             }
+            if (pass != Pass::Behind)
+                continue;
             const double sign = c > 0 ? 1 : -1;
             QPolygonF poly;
             for (const auto& pt : fin.planform.points)
@@ -109,11 +142,13 @@ void drawFins(QPainter& p, const Frame& f, const std::vector<FinGeometry>& fins,
     }
 }
 
-// Pod and booster sets beside the body: instance i at roll angle phi_i from the top
-// (PodGeometry::instanceAngle_rad, as in the view from aft) seen from the side has its axis
-// d cos(phi_i) above the rocket's, and its fins turned with it; the ones turned away are drawn
-// first (as the tube fins).
-void drawPods(QPainter& p, const Frame& f, const RocketGeometry& g)
+// Pod and booster sets beside the body, the instances of one depth pass (the far ones and those
+// above and below the body before it, the near ones after it): instance i at roll angle phi_i
+// from the top (PodGeometry::instanceAngle_rad, as in the view from aft) seen from the side has
+// its axis d cos(phi_i) above the rocket's, and its fins and tube fins turned with it, each
+// behind or over its own body by its own depth; the ones turned away are drawn first (as the
+// tube fins).
+void drawPods(QPainter& p, const Frame& f, const RocketGeometry& g, Pass pass)
 {
     struct Instance {
         const PodGeometry* pod;
@@ -122,15 +157,19 @@ void drawPods(QPainter& p, const Frame& f, const RocketGeometry& g)
     std::vector<Instance> all;
     for (const auto& pod : g.pods)
         for (int i = 0; i < std::max(1, pod.instances); ++i)
-            all.push_back({&pod, pod.instanceAngle_rad(i)});
+            if (passOf(pod.instanceAngle_rad(i)) == pass)
+                all.push_back({&pod, pod.instanceAngle_rad(i)});
     std::stable_sort(all.begin(), all.end(), [](const Instance& a, const Instance& b) {
         return std::sin(a.phi) * std::sin(a.phi) > std::sin(b.phi) * std::sin(b.phi);
     });
     for (const Instance& in : all) {
         const double axis = in.pod->radialDistance_m * std::cos(in.phi);
-        drawFins(p, f, in.pod->fins, axis, in.phi);
+        drawTubeFins(p, f, in.pod->tubeFins, Pass::Behind, axis, in.phi);
+        drawFins(p, f, in.pod->fins, Pass::Behind, axis, in.phi);
         if (!in.pod->body.empty())
             drawBody(p, f, in.pod->body, axis);
+        drawTubeFins(p, f, in.pod->tubeFins, Pass::Front, axis, in.phi);
+        drawFins(p, f, in.pod->fins, Pass::Front, axis, in.phi);
     }
 }
 
@@ -188,12 +227,12 @@ void drawInternals(QPainter& p, const Frame& f, const DesignAnalysis& a)
 }
 
 // `offset`: where the shown configuration's rocket begins (RocketProfileView::shownRocketOffset_m).
-void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis& a, double offset)
+void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis::ShownMotor& m, double offset)
 {
-    if (!a.hasMotor || a.motorLength_m <= 0)
+    if (m.length_m <= 0)
         return;
-    const double x = offset + a.motorForeX_m;
-    const QRectF r(f.at(x, a.motorRadius_m), f.at(x + a.motorLength_m, -a.motorRadius_m));
+    const double x = offset + m.foreX_m;
+    const QRectF r(f.at(x, m.radius_m), f.at(x + m.length_m, -m.radius_m));
     p.setPen(QPen(QColor(60, 60, 60), 1.0));
     p.setBrush(QColor(110, 110, 110, 170));
     p.drawRect(r);
@@ -202,7 +241,7 @@ void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis& a, double offs
     QFont font = p.font();
     font.setPointSizeF(std::max(6.0, std::min(9.0, r.height() * 0.45)));
     p.setFont(font);
-    p.drawText(r, Qt::AlignCenter, a.motorName);
+    p.drawText(r, Qt::AlignCenter, m.name);
     p.restore();
 }
 
@@ -345,14 +384,18 @@ void RocketProfileView::render(QPainter& p, const QRectF& area) const
     const RocketGeometry& g = a.geometry;
     const Frame& f = lay.side;
 
-    drawPods(p, f, g);
-    drawTubeFins(p, f, g);
-    drawFins(p, f, g.fins);
+    drawPods(p, f, g, Pass::Behind);
+    drawTubeFins(p, f, g.tubeFins, Pass::Behind);
+    drawFins(p, f, g.fins, Pass::Behind);
     drawBody(p, f, g.body);
     drawGuides(p, f, g);
     drawInternals(p, f, a);
+    drawTubeFins(p, f, g.tubeFins, Pass::Front);
+    drawFins(p, f, g.fins, Pass::Front);
+    drawPods(p, f, g, Pass::Front);
     const double offset = shownRocketOffset_m();
-    drawMotor(p, f, a, offset);
+    for (const DesignAnalysis::ShownMotor& m : a.motors)
+        drawMotor(p, f, m, offset);
     drawSwitchedOffStages(p, lay, g);
     if (a.valid)
         drawMarkers(p, f, a, offset);

@@ -1,9 +1,12 @@
 #pragma once
-// Side profile of the rocket, to scale, from the core geometry (Assembly.h): the body of
-// revolution, the fins projected into the view plane (a fin at roll angle phi shows its span
-// times |cos phi|), each pod or booster instance with its axis d cos phi above the rocket's (d its
-// radial distance, phi its roll angle), rail guides, inner parts dashed, the motor, the CG and CP markers, and the
-// length and largest diameter; beside it, the view from aft: the body, each fin at its roll
+// Side profile of the rocket, to scale, from the core geometry (Assembly.h), seen from roll angle
+// 270 degrees (the nose on the left): the body of revolution, the fins projected into the view
+// plane (a fin at roll angle phi shows its span times |cos phi|; one seen edge-on its thickness,
+// over the body when it points at the viewer), each pod or booster instance with its axis d cos phi
+// above the rocket's (d its radial distance, phi its roll angle) and its own fins and tube fins,
+// behind the body or, on the near side (sin phi < 0), over it, rail guides, inner parts dashed,
+// every stage's motor in its mount (LiveAnalysis: DesignAnalysis::motors), the CG and CP
+// markers, and the length and largest diameter; beside it, the view from aft: the body, each fin at its roll
 // angle (its cant shows as the chord's sideways extent), the rail guides on top, and each pod or
 // booster instance at its radius and angle with its own fins (turned with it).
 // The numbers and marks are those of the configuration the stability panel shows

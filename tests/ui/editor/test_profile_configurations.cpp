@@ -11,7 +11,11 @@
 //    tree, not from the geometry the view draws): the pod's body colour at each instance's axis;
 //  - the side view draws each instance where it is seen from the side: three pods at 0, 120 and
 //    240 degrees from the top show one above the body at the radial distance d and two below
-//    at d cos 120 = -d / 2 (none at -d, where a second instance was drawn before).
+//    at d cos 120 = -d / 2 (none at -d, where a second instance was drawn before); a pod on the
+//    near side (the view is from 270 degrees) and its fins are drawn over the body, a fin seen
+//    edge-on shows its thickness;
+//  - the side view draws the motor of every stage in its mount (the upper stages' own too).
+#include "ComponentNamed.h"
 #include "DesignDocument.h"
 #include "UiTestSupport.h"
 #include "commands/SetPropertyCommand.h"
@@ -20,13 +24,19 @@
 #include "editor/RocketProfileView.h"
 #include "editor/StabilityPanel.h"
 #include "model/Assembly.h"
+#include "model/BodyTube.h"
+#include "model/FinSet.h"
+#include "model/InnerParts.h"
 #include "model/PodSet.h"
+#include "motor/Motor.h"
 
 #include <QComboBox>
 #include <QImage>
 #include <QPainter>
 #include <QtTest>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 using namespace loft;
@@ -66,6 +76,24 @@ void openTwoStageWithConfigurations(DesignDocument& doc)
     d.configurations.push_back({"Sustainer only", {"Booster"}});
     d.configurations.push_back({"Booster only", {"Sustainer"}});
     doc.resetDesign(d, path);
+}
+
+// A trapezoidal fin set of `count` fins, the first at 90 degrees from the top; `shape`: root
+// chord, tip chord, span, sweep.
+std::unique_ptr<TrapezoidalFinSet> finSet(const char* name, int count, const std::array<double, 4>& shape,
+                                          AxialMethod method, double offset)
+{
+    auto fins = std::make_unique<TrapezoidalFinSet>();
+    fins->setName(name);
+    fins->mutableProps().set(FinSet::FinCount, count);
+    fins->mutableProps().set(FinSet::Rotation, 0.5 * M_PI);
+    const int props[] = {TrapezoidalFinSet::RootChord, TrapezoidalFinSet::TipChord, TrapezoidalFinSet::Span,
+                         TrapezoidalFinSet::Sweep};
+    for (size_t i = 0; i < shape.size(); ++i)
+        fins->mutableProps().set(props[i], shape[i]);
+    fins->mutableProps().set(Component::AxialMethodP, static_cast<double>(method));
+    fins->mutableProps().set(Component::AxialOffset, offset);
+    return fins;
 }
 
 void choose(QComboBox* box, const QString& name)
@@ -189,6 +217,97 @@ private slots:
         const double belowBody = -(bodyR + 0.5 * (0.5 * d + podR - bodyR));
         QVERIFY(0.5 * d + podR > bodyR + 0.005);
         QVERIFY2(near(img.pixelColor(lay->side.at(x, belowBody).toPoint()), bodyFill, 20), "no pod below the body");
+    }
+
+    void theSideViewDrawsNearPodsFinsAndEdgeOnFins()
+    {
+        // The side view is seen from 270 degrees (the aft view's left: the nose on the left). A
+        // pod there lies over the body (its axis at d cos 270 = 0), so its fin pointing up (the
+        // set's rotation 90 degrees on the instance's 270) shows over the body although it ends
+        // inside the body's outline: its root 8 mm, its tip 20 mm above the axis, the body's
+        // radius 25 mm. A two-fin set at 90 and 270 degrees is seen edge-on: the near fin shows
+        // its 6 mm thickness along its chord across the body.
+        Design d = uitest::finlessRocket();
+        Component& tube = *d.rocket->child(0)->child(1);
+        auto pods = std::make_unique<PodSet>();
+        pods->setName("Side pod");
+        pods->mutableProps().set(PodSet::InstanceCountP, 1);
+        pods->mutableProps().set(PodSet::RadialDistanceP, 0.04);
+        pods->mutableProps().set(PodSet::AngleOffsetP, 1.5 * M_PI);
+        pods->mutableProps().set(Component::AxialMethodP, static_cast<double>(AxialMethod::Top));
+        pods->mutableProps().set(Component::AxialOffset, 0.05);
+        auto podTube = std::make_unique<BodyTube>();
+        podTube->mutableProps().set(BodyTube::OuterRadius, 0.008);
+        podTube->mutableProps().set(BodyTube::Length, 0.15);
+        podTube->addChild(finSet("Pod fin", 1, {0.08, 0.04, 0.012, 0.02}, AxialMethod::Top, 0.03));
+        pods->addChild(std::move(podTube));
+        tube.addChild(std::move(pods));
+        auto wings = finSet("Wings", 2, {0.1, 0.05, 0.05, 0.03}, AxialMethod::Bottom, 0.0);
+        wings->mutableProps().set(FinSet::Thickness, 0.006);
+        tube.addChild(std::move(wings));
+
+        DesignDocument doc;
+        doc.resetDesign(d, QString());
+        LiveAnalysis live(&doc);
+        QVERIFY2(live.current().hasGeometry, qPrintable(live.current().error));
+        RocketProfileView view(&live);
+        view.resize(kSize);
+        const auto lay = view.layout(QRectF(QPointF(), QSizeF(kSize)));
+        QVERIFY(lay);
+        const QImage img = renderOf(view);
+        const QColor bodyFill(226, 233, 243), edgeOn(130, 150, 170);
+        const Component& podFinPart = *test::componentNamed(doc.rocket(), "Pod fin");
+        const Component& wingPart = *test::componentNamed(doc.rocket(), "Wings");
+        QVERIFY(tube.outerRadiusAt(0) > 0.008 + 0.012);  // the pod's fin ends inside the body's outline
+        // Halfway up the pod's fin, halfway along its chord there: the fin's colour seen face-on
+        // (shade 170: (130, 150, 170)), not the body's.
+        const QPointF inPodFin = lay->side.at(podFinPart.absoluteX() + 0.04, 0.008 + 0.006);
+        QVERIFY2(near(img.pixelColor(inPodFin.toPoint()), QColor(130, 150, 170), 30),
+                 qPrintable(img.pixelColor(inPodFin.toPoint()).name()));
+        // The near wing across the body's axis, halfway along its root chord.
+        const QPointF inWing = lay->side.at(wingPart.absoluteX() + 0.05, 0);
+        QVERIFY2(near(img.pixelColor(inWing.toPoint()), edgeOn, 30), qPrintable(img.pixelColor(inWing.toPoint()).name()));
+        // Just off the wing's thickness the body shows again.
+        const QPointF offWing = lay->side.at(wingPart.absoluteX() + 0.05, 0.006);
+        QVERIFY2(near(img.pixelColor(offWing.toPoint()), bodyFill, 20), qPrintable(img.pixelColor(offWing.toPoint()).name()));
+    }
+
+    void theSideViewDrawsTheUpperStagesMotors()
+    {
+        // The bundled two-stage example: the booster burns the simulation's motor, the sustainer
+        // its own (Stage::motorRef, AeroTech J350W, 38 mm). Each is drawn in its stage's mount:
+        // the motor's aft end at the mount tube's aft end plus its motor_overhang, its diameter
+        // the motor's.
+        DesignDocument doc;
+        doc.open(uitest::examplePath("two-stage-hpr.loft"));
+        LiveAnalysis live(&doc);
+        RocketProfileView view(&live);
+        view.resize(kSize);
+        const auto lay = view.layout(QRectF(QPointF(), QSizeF(kSize)));
+        QVERIFY(lay);
+        const Motor* j350 = doc.stageMotor(0);
+        QVERIFY2(j350, qPrintable(doc.stageMotorError()));
+        QVERIFY(QString::fromStdString(j350->designation).contains("J350"));
+        const MotorMountInfo mount = findMotorMount(*doc.rocket().child(0));
+        QVERIFY(mount.found && mount.tube);
+        QCOMPARE(mount.tube->type(), ComponentType::InnerTube);
+        const double overhang = mount.tube->prop(InnerTube::MotorOverhang);
+        const double tubeAft = mount.tube->absoluteX() + mount.tube->length() + overhang;
+        const auto& drawn = live.current().motors;
+        QCOMPARE(drawn.size(), size_t(2));
+        const auto sustainerMotor = std::find_if(drawn.begin(), drawn.end(), [](const auto& m) { return m.name.contains("J350"); });
+        QVERIFY(sustainerMotor != drawn.end());
+        QVERIFY2(std::abs(sustainerMotor->foreX_m - (tubeAft - j350->length_m)) < 1e-9,
+                 qPrintable(QString("drawn from %1 m, the tube %2 m to %3 m, overhang %4 m, the motor %5 m long")
+                                .arg(sustainerMotor->foreX_m).arg(mount.tube->absoluteX()).arg(tubeAft - overhang)
+                                .arg(overhang).arg(j350->length_m)));
+        QCOMPARE(sustainerMotor->radius_m, 0.5 * j350->diameter_m);
+        // On screen: a fifth of its length from its aft end, halfway out from its axis, the
+        // motor's grey (110, 110, 110 at 2/3 over the body's 226, 233, 243), not the body.
+        const QImage img = renderOf(view);
+        const QPointF inMotor = lay->side.at(tubeAft - 0.2 * j350->length_m, 0.25 * j350->diameter_m);
+        QVERIFY2(near(img.pixelColor(inMotor.toPoint()), QColor(149, 151, 154), 30),
+                 qPrintable(img.pixelColor(inMotor.toPoint()).name()));
     }
 
     void theAftViewShowsEveryPodAndBooster_data()
