@@ -124,8 +124,8 @@ MotorConfigurationsDialog::MotorConfigurationsDialog(DesignDocument* doc, QWidge
     message_->hide();
     table_ = new QTableWidget(0, ColumnCount, this);
     table_->setHorizontalHeaderLabels({tr("Mount"), tr("Flies"), tr("Motor"), tr("Ejection delay"), tr("Plugged"),
-                                       tr("Ignition"), tr("Ignition delay"), tr("Separation / deployment"),
-                                       tr("Its delay"), tr("Deploy altitude")});
+                                       tr("Ignition"), tr("Ignition delay"), tr("Separates / deploys"),
+                                       tr("Delay"), tr("Altitude")});
     table_->setSelectionMode(QAbstractItemView::NoSelection);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
@@ -142,7 +142,7 @@ MotorConfigurationsDialog::MotorConfigurationsDialog(DesignDocument* doc, QWidge
     auto* l = new QVBoxLayout(this);
     l->addLayout(body, 1);
     l->addWidget(buttons);
-    resize(1500, 440);  // every column in sight on a 1600-pixel screen
+    resize(1580, 440);  // every column in sight on a 1600-pixel screen
 
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(add_, &QPushButton::clicked, this, [this] { askName(tr("Add motor configuration"), false); });
