@@ -162,6 +162,8 @@ void writeLoftComponent(pugi::xml_node parent, const Component& c)
         if (!set.motorRef.empty() || !set.motorSettings.empty())
             writeLoftMotor(e, set.motorRef, set.motorSettings);
     }
+    if (c.type() == ComponentType::InnerTube)
+        writeLoftTubeMotor(e, static_cast<const InnerTube&>(c));
     writeLoftConfigurationEntries(e, c);
     if (c.type() == ComponentType::FreeformFinSet)
         writePointList(e, kFinPoints, static_cast<const FreeformFinSet&>(c).planformPoints());
@@ -233,6 +235,10 @@ std::unique_ptr<Component> readLoftComponent(const LoftXmlContext& ctx, const pu
                 ctx.warn(ch, owner + "/motor", "given twice; the last value is used");
             st.motorSettings = MotorSettings();
             readLoftMotor(ctx, ch, st.motorRef, st.motorSettings);
+            continue;
+        }
+        if (type == ComponentType::InnerTube && name == "motor") {
+            readLoftTubeMotor(ctx, ch, static_cast<InnerTube&>(*c), owner);
             continue;
         }
         if (isInstanceSet(type) && name == "motor") {

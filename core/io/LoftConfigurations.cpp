@@ -2,6 +2,7 @@
 
 #include "io/LoftMotor.h"
 #include "io/LoftProperties.h"
+#include "model/InnerParts.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
 #include "model/Rocket.h"
@@ -44,11 +45,20 @@ const std::vector<EntryNumber> kNoNumbers;
 
 const std::vector<EntryNumber>& entryNumbers(ComponentType t)
 {
-    if (t == ComponentType::Stage)
+    if (t == ComponentType::Stage || t == ComponentType::InnerTube)
         return kStageNumbers;
     if (t == ComponentType::BoosterSet)
         return kBoosterNumbers;
     return kNoNumbers;
+}
+
+// The specs of a mount's numbers (entryNumbers' properties index them): its own, but for an inner
+// tube, whose motor's numbers are a stage's (ignition_event ... motor_plugged: one statement of
+// their keys, units and ranges).
+const std::vector<PropertySpec>& numberSpecs(const Component& c)
+{
+    static const Stage stage;
+    return c.type() == ComponentType::InnerTube ? stage.props().specs() : c.props().specs();
 }
 
 // The entries of a mount; null for a component that is no mount.
@@ -56,6 +66,8 @@ const std::map<std::string, MountMotor>* entriesOf(const Component& c)
 {
     if (c.type() == ComponentType::Stage)
         return &static_cast<const Stage&>(c).configurationMotors;
+    if (c.type() == ComponentType::InnerTube)
+        return &static_cast<const InnerTube&>(c).configurationMotors;
     if (isInstanceSet(c.type()))
         return &static_cast<const PodSet&>(c).configurationMotors;
     return nullptr;
@@ -195,27 +207,85 @@ void writeLoftConfigurationEntries(pugi::xml_node part, const Component& c)
     }
 }
 
+namespace {
+
+// Appends mount `c`'s motor `m` as <motor>: for configuration `name` (its attribute; empty for
+// an inner tube's own motor), the mount's numbers first, then the motor's children.
+void writeMountMotor(pugi::xml_node mount, const Component& c, const std::string& name, const MountMotor& m)
+{
+    if (m.motorRef.empty() && m.motorSettings.empty()) {
+        mount.append_child("motor").append_attribute("configuration") = name.c_str();
+        return;
+    }
+    const auto& specs = numberSpecs(c);
+    pugi::xml_node e = writeLoftMotor(mount, m.motorRef, m.motorSettings);
+    if (!name.empty())
+        e.prepend_attribute("configuration") = name.c_str();
+    const pugi::xml_node firstMotorNumber = e.first_child();
+    for (const EntryNumber& n : entryNumbers(c.type())) {
+        const PropertySpec& spec = specs[static_cast<size_t>(n.property)];
+        pugi::xml_node x = firstMotorNumber ? e.insert_child_before(spec.key.c_str(), firstMotorNumber)
+                                            : e.append_child(spec.key.c_str());
+        x.text() = loftPropertyText(spec, n.get(m)).c_str();
+    }
+}
+
+// Reads `motor` (a <motor> child of `mount`; `attribute` the one more attribute it may carry,
+// or null) with the mount's numbers, fields under `entryOwner`.
+MountMotor readMountMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, const Component& mount,
+                          const std::string& entryOwner, const char* attribute)
+{
+    // The mount's numbers, read as its own properties are (range, unit, choice names), from
+    // their defaults.
+    PropertySet numbers(&numberSpecs(mount));
+    const std::vector<EntryNumber>& which = entryNumbers(mount.type());
+    LoftMotorExtras extras;
+    extras.attribute = attribute;
+    extras.child = [&](const pugi::xml_node& e) {
+        for (const EntryNumber& n : which)
+            if (numbers.specs()[static_cast<size_t>(n.property)].key == e.name()) {
+                readLoftProperty(ctx, e, numbers, entryOwner);
+                if (numbers.sigma(n.property) > 0)
+                    ctx.warn(e, entryOwner + "/" + e.name(),
+                             "a configuration's numbers carry no sigma; it is ignored");
+                return true;
+            }
+        return false;
+    };
+    MountMotor m;
+    readLoftMotor(ctx, motor, m.motorRef, m.motorSettings, extras);
+    for (const EntryNumber& n : which)
+        n.set(m, numbers.get(n.property));
+    return m;
+}
+
+} // namespace
+
 void writeLoftMountMotors(pugi::xml_node mount, const Component& c)
 {
     const auto* entries = entriesOf(c);
     if (!entries)
         return;
-    const auto& specs = c.props().specs();
-    for (const auto& [name, m] : *entries) {
-        if (m.motorRef.empty() && m.motorSettings.empty()) {
-            mount.append_child("motor").append_attribute("configuration") = name.c_str();
-            continue;
-        }
-        pugi::xml_node e = writeLoftMotor(mount, m.motorRef, m.motorSettings);
-        e.prepend_attribute("configuration") = name.c_str();
-        const pugi::xml_node firstMotorNumber = e.first_child();
-        for (const EntryNumber& n : entryNumbers(c.type())) {
-            const PropertySpec& spec = specs[static_cast<size_t>(n.property)];
-            pugi::xml_node x = firstMotorNumber ? e.insert_child_before(spec.key.c_str(), firstMotorNumber)
-                                                : e.append_child(spec.key.c_str());
-            x.text() = loftPropertyText(spec, n.get(m)).c_str();
-        }
-    }
+    for (const auto& [name, m] : *entries)
+        writeMountMotor(mount, c, name, m);
+}
+
+void writeLoftTubeMotor(pugi::xml_node tube, const InnerTube& t)
+{
+    if (t.hasOwnMotor())
+        writeMountMotor(tube, t, "", t.motor);
+}
+
+void readLoftTubeMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, InnerTube& tube,
+                       const std::string& owner)
+{
+    const std::string field = owner + "/motor";
+    if (tube.hasOwnMotor())
+        ctx.warn(motor, field, "given twice; the last value is used");
+    MountMotor m = readMountMotor(ctx, motor, tube, field, nullptr);
+    if (m.motorRef.empty())
+        ctx.fail(motor, field + "/ref", "a mount's own motor names its motor (ref=\"...\")");
+    tube.motor = std::move(m);
 }
 
 void readLoftConfigurations(LoftXmlContext& ctx, const pugi::xml_node& list, Design& d)
@@ -308,27 +378,7 @@ bool readLoftMountMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, 
     const std::string name =
         readLoftConfigurationName(ctx, motor, "configuration", owner + "/motor/configuration");
     const std::string entryOwner = owner + "/motor[" + name + "]";
-    // The mount's numbers, read as its own properties are (range, unit, choice names), from
-    // their defaults.
-    PropertySet numbers(&mount.props().specs());
-    const std::vector<EntryNumber>& which = entryNumbers(mount.type());
-    LoftMotorExtras extras;
-    extras.attribute = "configuration";
-    extras.child = [&](const pugi::xml_node& e) {
-        for (const EntryNumber& n : which)
-            if (numbers.specs()[static_cast<size_t>(n.property)].key == e.name()) {
-                readLoftProperty(ctx, e, numbers, entryOwner);
-                if (numbers.sigma(n.property) > 0)
-                    ctx.warn(e, entryOwner + "/" + e.name(),
-                             "a configuration's numbers carry no sigma; it is ignored");
-                return true;
-            }
-        return false;
-    };
-    MountMotor m;
-    readLoftMotor(ctx, motor, m.motorRef, m.motorSettings, extras);
-    for (const EntryNumber& n : which)
-        n.set(m, numbers.get(n.property));
+    MountMotor m = readMountMotor(ctx, motor, mount, entryOwner, "configuration");
     if (entries->count(name))
         ctx.warn(motor, entryOwner, "given twice; the last one is used");
     (*entries)[name] = std::move(m);

@@ -9,7 +9,7 @@
 //     </configuration>
 //   </configurations>
 //
-// and in a stage, pod set or booster set, after its own <motor>, one entry per configuration that
+// and in a stage, pod set, booster set or inner tube, after its own <motor>, one entry per configuration that
 // gives the mount another motor (sorted by name):
 //
 //   <motor configuration="NAME" ref="...">   the children of <motor> (io/LoftMotor.h), and first
@@ -51,8 +51,21 @@ void writeLoftConfigurations(pugi::xml_node root, const Design& d);
 // Writes every configuration entry of part `c`: a mount's motors, then a stage's or booster set's
 // <separation>s, a recovery device's <deployment>s (nothing for other components).
 void writeLoftConfigurationEntries(pugi::xml_node part, const Component& c);
-// Writes the motor entries of a stage or a pod / booster set (nothing for other components).
+// Writes the motor entries of a stage, a pod / booster set or an inner tube (nothing for other
+// components).
 void writeLoftMountMotors(pugi::xml_node mount, const Component& c);
+
+// An inner tube's own motor (model/InnerParts.h InnerTube::motor: a mount beside its stage's),
+// in the tube, before its configuration entries:
+//   <motor ref="...">   a stage's ignition_event, ignition_delay, motor_delay, motor_plugged
+//     ...               (every one written; missing ones take their defaults), then the
+//   </motor>            children of <motor> (io/LoftMotor.h)
+// Written only when it holds one (a file without keeps its bytes). Errors as an entry's
+// ("<tube>/motor/<key>"); a motor without `ref` fails with "<tube>/motor/ref".
+class InnerTube;
+void writeLoftTubeMotor(pugi::xml_node tube, const InnerTube& t);
+void readLoftTubeMotor(const LoftXmlContext& ctx, const pugi::xml_node& motor, InnerTube& tube,
+                       const std::string& owner);
 
 // Reads <configurations> into d.configurations and d.configuration, and gives `ctx` the names, so
 // that it is read before the rest of the file.

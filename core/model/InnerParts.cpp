@@ -28,6 +28,13 @@ static const std::vector<PropertySpec>* innerTubeSpecs()
 
 InnerTube::InnerTube() : Component(ComponentType::InnerTube, innerTubeSpecs(), "Inner tube") {}
 
+void InnerTube::copyExtraFrom(const Component& o)
+{
+    const auto& t = static_cast<const InnerTube&>(o);
+    motor = t.motor;
+    configurationMotors = t.configurationMotors;
+}
+
 MassProperties InnerTube::computedMass() const
 {
     return tubeMass(outerRadius(), innerRadius(), length(), prop(DensityP));

@@ -8,6 +8,10 @@
 // radius (OpenRocket's automatic radius).
 #include "model/BodyTube.h"
 #include "model/ClusterPattern.h"
+#include "model/MotorConfiguration.h"
+
+#include <map>
+#include <string>
 
 namespace loft {
 
@@ -26,8 +30,29 @@ public:
     std::vector<LateralOffset> clusterOffsets() const;
     MassProperties computedMass() const override;
 
+    // A motor of the tube's own (issue 11: several motor mounts per stage). Contract:
+    //  - only an inner tube among a stage's own parts that is NOT that stage's motor mount
+    //    (findMotorMount of the stage, model/Assembly.h) may hold one: the stage's mount burns
+    //    the stage's motor (the design's for the aft-most stage, Stage::motorRef above it), one
+    //    home for each; sim/FlightSetup.cpp refuses (InputError) a motor in the stage's own mount
+    //    or in a mount inside a pod or booster set;
+    //  - it carries its reference and numbers, ejection delay / plugged, and its ignition rule
+    //    (MountMotor::ignitionEvent: Automatic is launch in the aft-most stage and the ejection
+    //    of the stage below above it, as for a stage; ignitionDelay_s after that event), timed
+    //    by the stage's staging plan (sim/StagingPlan.h mountTimes);
+    //  - it lights nothing and separates nothing: the stage's events (burnout, ejection for the
+    //    stage above, its separation) stay those of the stage's own motor;
+    //  - a cluster tube flies one copy per tube, as the stage's mount does.
+    // Empty (MountMotor::empty) for every tube of a design that does not set it.
+    MountMotor motor;
+    // Its motor in each named configuration that gives it another (as Stage::configurationMotors);
+    // a configuration without an entry flies `motor`.
+    std::map<std::string, MountMotor> configurationMotors;
+    bool hasOwnMotor() const { return !motor.empty(); }
+
 protected:
     std::unique_ptr<Component> cloneSelf() const override { return std::make_unique<InnerTube>(); }
+    void copyExtraFrom(const Component& o) override;
 };
 
 // Inner radius of the tube-like parent of `c` (body tube or inner tube), 0 if none.

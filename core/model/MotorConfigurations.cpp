@@ -1,5 +1,6 @@
 #include "model/MotorConfigurations.h"
 
+#include "model/InnerParts.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
 #include "util/InputError.h"
@@ -40,6 +41,8 @@ void forEachEntries(Rocket& r, F&& f)
             f(c, static_cast<PodSet&>(c).configurationMotors);
             if (c.type() == ComponentType::BoosterSet)
                 f(c, static_cast<BoosterSet&>(c).configurationSeparations);
+        } else if (c.type() == ComponentType::InnerTube) {
+            f(c, static_cast<InnerTube&>(c).configurationMotors);
         } else if (auto* d = dynamic_cast<RecoveryDevice*>(&c)) {
             f(c, d->configurationDeployments);
         }
@@ -59,6 +62,10 @@ void apply(Component& c, const MountMotor& m)
         p.set(Stage::MotorPluggedP, m.plugged ? 1.0 : 0.0);
         p.set(Stage::IgnitionEventP, static_cast<double>(static_cast<int>(m.ignitionEvent)));
         p.set(Stage::IgnitionDelayP, m.ignitionDelay_s);
+        return;
+    }
+    if (c.type() == ComponentType::InnerTube) {
+        static_cast<InnerTube&>(c).motor = m;
         return;
     }
     auto& s = static_cast<PodSet&>(c);
@@ -144,6 +151,13 @@ MountMotor carriedMotor(const PodSet& s, const std::string& name)
         m.plugged = s.prop(BoosterSet::MotorPluggedP) != 0;
     }
     return m;
+}
+
+MountMotor carriedMotor(const InnerTube& t, const std::string& name)
+{
+    if (const MountMotor* e = entryFor(t.configurationMotors, name))
+        return *e;
+    return t.motor;
 }
 
 SeparationRule separationRule(const Stage& s, const std::string& name)

@@ -3,6 +3,7 @@
 // the design a configuration flies, renaming and removing one across every part. The one place
 // that turns a configuration into the rocket that flies.
 #include "model/Design.h"
+#include "model/InnerParts.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
 
@@ -20,7 +21,8 @@ const MotorConfiguration* findConfiguration(const Design& d, const std::string& 
 //  - every stage and pod/booster set that holds an entry for the configuration carries that
 //    motor: its motorRef, motorSettings and motor replaced, and for a stage its motor_delay,
 //    motor_plugged, ignition_event and ignition_delay, for a booster set its motor_delay and
-//    motor_plugged;
+//    motor_plugged; every inner tube with an entry holds that motor as its own (InnerTube::motor:
+//    a mount beside the stage's, model/InnerParts.h);
 //  - every stage and booster set with a separation entry separates by it (separation_event,
 //    separation_delay), every recovery device with a deployment entry deploys by it
 //    (deploy_event, deploy_altitude, deploy_delay);
@@ -37,6 +39,9 @@ Design configuredDesign(const Design& d);
 // exactly this motor in place; an empty `name` is as built.
 MountMotor carriedMotor(const Stage& s, const std::string& name);
 MountMotor carriedMotor(const PodSet& s, const std::string& name);
+// The motor an inner tube holds of its own in configuration `name` (InnerTube::motor, or its
+// entry for `name`); empty where it holds none.
+MountMotor carriedMotor(const InnerTube& t, const std::string& name);
 
 // The separation rule of a stage or booster set, and the deployment of a recovery device, in
 // configuration `name`: its entry for it, else its own properties (an empty `name` is as built).

@@ -155,6 +155,19 @@ OrkConfigurationPlan planOrkConfigurations(const Design& d, const std::vector<Or
                 place(s, tube, {"", *motor, mm.plugged ? std::nullopt : std::optional<double>(mm.ejectionDelay_s),
                                 ignitionText(mm.ignitionEvent), mm.ignitionDelay_s});
         }
+        // The mounts beside each flying stage's (InnerTube::motor), each its own motor.
+        for (std::size_t i = 0; i < stages.size(); ++i) {
+            if (config && !config->isStageActive(stages[i]->name()))
+                continue;
+            visitOwnParts(*stages[i], [&](const Component& c) {
+                if (c.type() != ComponentType::InnerTube)
+                    return;
+                const MountMotor mm = carriedMotor(static_cast<const InnerTube&>(c), g.configuration);
+                if (const auto motor = carried(c, mm))
+                    place(c, &c, {"", *motor, mm.plugged ? std::nullopt : std::optional<double>(mm.ejectionDelay_s),
+                                  ignitionText(mm.ignitionEvent), mm.ignitionDelay_s});
+            });
+        }
         for (const PodSet* set : sets) {
             const MountMotor mm = carriedMotor(*set, g.configuration);
             // A pod's motor has no charge of its own in Loft; a booster's has.

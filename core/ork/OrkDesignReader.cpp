@@ -27,6 +27,7 @@
 #include "motor/MotorLibrary.h"
 #include "ork/OrkFlightBuilder.h"
 
+#include <algorithm>
 #include <map>
 
 namespace loft {
@@ -69,6 +70,7 @@ std::vector<T*> partsOf(Rocket& r, bool (*is)(const Component&))
 }
 
 bool isSet(const Component& c) { return isInstanceSet(c.type()); }
+bool isInnerTube(const Component& c) { return c.type() == ComponentType::InnerTube; }
 bool isBoosterSet(const Component& c) { return c.type() == ComponentType::BoosterSet; }
 bool isRecovery(const Component& c) { return dynamic_cast<const RecoveryDevice*>(&c) != nullptr; }
 
@@ -144,6 +146,11 @@ Design readOrkFile(const std::string& path, Warnings* warnings, const std::strin
     const std::vector<PodSet*> sets = setsOf(rocket);
     const std::vector<BoosterSet*> boosters = partsOf<BoosterSet>(rocket, isBoosterSet);
     const std::vector<RecoveryDevice*> devices = partsOf<RecoveryDevice>(rocket, isRecovery);
+    const std::vector<InnerTube*> tubes = partsOf<InnerTube>(rocket, isInnerTube);
+    // Each inner tube's own motor per configuration (a mount beside the stage's: OrkFile.cpp
+    // assignMountMotors), kept as entries only for the tubes that hold one in some configuration
+    // (a design without keeps its bytes).
+    std::vector<std::map<std::string, MountMotor>> tubeMotors(tubes.size());
     std::map<std::string, std::string> nameOfId;
     for (const OrkConfigurationEntry& e : listOrkConfigurations(path)) {
         nameOfId[e.config.id] = e.shownName;
@@ -164,9 +171,12 @@ Design readOrkFile(const std::string& path, Warnings* warnings, const std::strin
         const std::vector<PodSet*> cSets = setsOf(cr);
         const std::vector<BoosterSet*> cBoosters = partsOf<BoosterSet>(cr, isBoosterSet);
         const std::vector<RecoveryDevice*> cDevices = partsOf<RecoveryDevice>(cr, isRecovery);
+        const std::vector<InnerTube*> cTubes = partsOf<InnerTube>(cr, isInnerTube);
         if (cStages.size() != stages.size() || cSets.size() != sets.size() || cBoosters.size() != boosters.size()
-            || cDevices.size() != devices.size())
+            || cDevices.size() != devices.size() || cTubes.size() != tubes.size())
             continue;  // cannot happen: stage activity is the only thing that shapes the tree
+        for (std::size_t i = 0; i < tubes.size(); ++i)
+            tubeMotors[i][mc.name] = carriedMotor(*cTubes[i], {});
         // The aft-most stage's motor is each simulation's own.
         for (std::size_t i = 0; i + 1 < stages.size(); ++i)
             stages[i]->configurationMotors[mc.name] = carriedMotor(*cStages[i], {});
@@ -180,6 +190,13 @@ Design readOrkFile(const std::string& path, Warnings* warnings, const std::strin
             keepIfOther(*boosters[i], *cBoosters[i], mc.name, boosters[i]->configurationSeparations, boosterRule);
         for (std::size_t i = 0; i < devices.size(); ++i)
             keepIfOther(*devices[i], *cDevices[i], mc.name, devices[i]->configurationDeployments, deploymentOf);
+    }
+    for (std::size_t i = 0; i < tubes.size(); ++i) {
+        const bool any = tubes[i]->hasOwnMotor()
+                         || std::any_of(tubeMotors[i].begin(), tubeMotors[i].end(),
+                                        [](const auto& e) { return !e.second.empty(); });
+        if (any)
+            tubes[i]->configurationMotors = std::move(tubeMotors[i]);
     }
     auto configurationOf = [&](const std::string& id) {
         const auto it = nameOfId.find(id);

@@ -205,8 +205,50 @@ bool assignPodMotor(const OrkMountedMotor& m, const Motor& motor, PodSet& set)
     return true;
 }
 
-// The motors that burn from launch in the bottom stage, folded into one motor; each upper
-// stage's motor goes to its stage, each booster set's to its set.
+// Each motor of the bottom stage that burns in an inner tube of its own beside the first-lit
+// motor's mount becomes that tube's own motor (model/InnerParts.h InnerTube::motor: its library
+// curve, the cluster's copies one per tube, its ignition at launch with its delay, its ejection
+// charge), taken out of `burns` / `used`; what is left (motors in pods, a second motor in the
+// primary's own mount) is still folded into the primary.
+void assignMountMotors(std::vector<OrkBurn>& burns, std::vector<const OrkMountedMotor*>& used,
+                       std::set<const Component*>& unfolded)
+{
+    if (burns.size() < 2)
+        return;
+    std::size_t primary = 0;
+    for (std::size_t i = 1; i < burns.size(); ++i)
+        if (burns[i].ignition_s < burns[primary].ignition_s)
+            primary = i;
+    const Component* primaryMount = used[primary]->mount;
+    std::vector<OrkBurn> keptBurns;
+    std::vector<const OrkMountedMotor*> keptUsed;
+    for (std::size_t i = 0; i < burns.size(); ++i) {
+        const OrkMountedMotor& m = *used[i];
+        const bool own = i != primary && m.mount != primaryMount && m.mount->type() == ComponentType::InnerTube
+                         && instanceMultiplier(*m.mount) == 1;
+        if (!own) {
+            keptBurns.push_back(burns[i]);
+            keptUsed.push_back(used[i]);
+            continue;
+        }
+        auto& tube = static_cast<InnerTube&>(*m.mount);
+        MountMotor mm;
+        mm.motor = std::make_shared<const Motor>(*burns[i].motor);
+        mm.motorRef = orkMotorReference(*burns[i].motor);
+        mm.plugged = !m.ref.delay_s;
+        mm.ejectionDelay_s = m.ref.delay_s ? std::clamp(*m.ref.delay_s, 0.0, 100.0) : 0.0;
+        mm.ignitionEvent = m.ignitionEvent == "launch" ? IgnitionEvent::Launch : IgnitionEvent::Automatic;
+        mm.ignitionDelay_s = std::clamp(burns[i].ignition_s, 0.0, 1000.0);
+        tube.motor = std::move(mm);
+        unfolded.insert(m.mount);  // a cluster keeps its tubes: one copy in each
+    }
+    burns = std::move(keptBurns);
+    used = std::move(keptUsed);
+}
+
+// The motors that burn from launch in the bottom stage: the first lit is the design's motor,
+// each other one in a tube of its own that tube's (assignMountMotors), the rest folded into the
+// design's motor; each upper stage's motor goes to its stage, each booster set's to its set.
 void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
 {
     const MotorLibrary& lib = MotorLibrary::bundled();
@@ -279,6 +321,7 @@ void assembleMotors(const OrkXmlContext& ctx, OrkRocket& rocket, OrkFlight& f)
         burns.push_back(b);
         used.push_back(&m);
     }
+    assignMountMotors(burns, used, unfolded);
     // A cluster alone in the bottom stage flies as its N motors, one in each tube; with other
     // motors (or in pods) it is folded into the one combined motor on the axis, its tube a single
     // one for the flight. Every other cluster's motor is not flown from its tubes.

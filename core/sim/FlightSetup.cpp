@@ -1,5 +1,6 @@
 #include "sim/FlightSetup.h"
 
+#include "model/InnerParts.h"
 #include "model/PodSet.h"
 #include "sim/MotorSetup.h"
 #include "sim/StagingPlan.h"
@@ -218,6 +219,13 @@ struct StagedDesign {
         std::vector<int> path;             // its index path from the rocket (DesignReferences::setMotor)
     };
     std::vector<Booster> boosters;
+    // The own motor of each mount beside its stage's (InnerTube::motor), by the tube's index
+    // path from the rocket: the motor and its ignition (mountTimes of its stage's plan).
+    struct TubeMotor {
+        const Motor* motor;
+        double ignition_s;
+    };
+    std::map<std::vector<int>, TubeMotor> tubeMotors;
 };
 
 // One body a flight flies: the rocket's stages first..last with those of their booster sets
@@ -229,12 +237,14 @@ struct BodySpec {
     int boosterOnly = -1;
 };
 
-// The index path in the whole rocket of each pod and booster set of a copy of stages first..
-// (rocketOfStages keeps the order of every level: only the stage index is `first` less).
+// The index path in the whole rocket of each pod and booster set, and of each inner tube with a
+// motor of its own, of a copy of stages first.. (rocketOfStages keeps the order of every level:
+// only the stage index is `first` less).
 using RocketPaths = std::map<const Component*, std::vector<int>>;
 void recordSetPaths(const Component& c, size_t first, RocketPaths& out)
 {
-    if (isInstanceSet(c.type())) {
+    if (isInstanceSet(c.type())
+        || (c.type() == ComponentType::InnerTube && static_cast<const InnerTube&>(c).hasOwnMotor())) {
         std::vector<int> path = indexPathOf(c);
         path[0] += static_cast<int>(first);
         out[&c] = std::move(path);
@@ -348,6 +358,74 @@ void addPodMotors(const StagedDesign& sd, const std::vector<const Stage*>& stage
         });
 }
 
+// The own motors of the mounts beside each stage's (InnerTube::motor) among the own parts of the
+// body's stages, each in its tube (one copy per cluster tube), lit at its planned time; events
+// name the tube.
+void addTubeMotors(const StagedDesign& sd, const std::vector<const Stage*>& stages, const RocketPaths& paths,
+                   bool whole, FlightSetup& s)
+{
+    const Design& design = sd.resolved.design;
+    for (const Stage* stage : stages)
+        visitOwnParts(*stage, [&](const Component& c) {
+            const auto at = paths.find(&c);
+            if (c.type() != ComponentType::InnerTube || at == paths.end())
+                return;
+            const auto it = sd.tubeMotors.find(at->second);
+            if (it == sd.tubeMotors.end())
+                return;
+            const Motor& motor = *it->second.motor;
+            const MotorMountInfo mount = mountInfo(c);
+            MountedMotor m{motor, motorForeX(mount, motor), it->second.ignition_s, c.name(), {}, {}};
+            m.setInstances(mount.instances);
+            if (sd.warnings && whole)
+                for (const std::string& msg : motorFitProblems(mount, motor.diameter_m, motor.length_m))
+                    sd.warnings->push_back({{design.sourcePath, 0, "motor mount"}, msg});
+            s.motors.push_back(std::move(m));
+        });
+}
+
+// Times the own motor of every mount beside a stage's (InnerTube::motor) into sd.tubeMotors, by
+// its stage's plan (mountTimes); a motor in the stage's own mount or inside a pod or booster set
+// is an InputError (model/InnerParts.h states the contract).
+void planTubeMotors(const std::vector<const Stage*>& stages, StagedDesign& sd)
+{
+    const Design& design = sd.resolved.design;
+    const DesignReferences& refs = *sd.resolved.refs;
+    std::vector<const Component*> placed;
+    for (size_t i = 0; i < stages.size(); ++i) {
+        const MotorMountInfo stageMount = findMotorMount(*stages[i]);
+        visitOwnParts(*stages[i], [&](const Component& c) {
+            if (c.type() != ComponentType::InnerTube || !static_cast<const InnerTube&>(c).hasOwnMotor())
+                return;
+            placed.push_back(&c);
+            if (stageMount.tube == &c)
+                throw InputError({design.sourcePath, 0, c.name() + "/motor"},
+                                 "'" + c.name() + "' is the motor mount of stage '" + stages[i]->name()
+                                     + "', whose motor is the stage's: give this motor to the stage, or to another mount");
+            const MountMotor& own = static_cast<const InnerTube&>(c).motor;
+            std::vector<int> path = indexPathOf(c);
+            const Motor* motor = refs.tubeMotor(path);
+            if (!motor)
+                return;
+            StageRules r;
+            r.ignition = static_cast<int>(own.ignitionEvent);
+            r.ignitionDelay_s = own.ignitionDelay_s;
+            r.hasMotor = true;
+            r.burnTime_s = motor->burnTime_s() * sd.perturbation.burnTimeScale;
+            r.hasEjection = !own.plugged;
+            r.ejectionDelay_s = own.ejectionDelay_s;
+            sd.tubeMotors[std::move(path)] = {motor, mountTimes(sd.rules, i, r).ignition_s};
+        });
+    }
+    design.rocket->visit([&](const Component& c) {
+        if (c.type() == ComponentType::InnerTube && static_cast<const InnerTube&>(c).hasOwnMotor()
+            && std::find(placed.begin(), placed.end(), &c) == placed.end())
+            throw InputError({design.sourcePath, 0, c.name() + "/motor"},
+                             "'" + c.name() + "' sits in a pod or booster set: only a mount among a stage's own parts "
+                             "holds a motor of its own (the set's motor is the set's)");
+    });
+}
+
 // The separation time of what OpenRocket counts as the stage below stage i (its stage order
 // puts a stage's booster sets right after it): stage i's first booster set, else stage i + 1;
 // never for the aft-most stage without booster sets and for a booster set.
@@ -402,6 +480,8 @@ std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, const BodyS
                 sd.warnings->push_back({{design.sourcePath, 0, "motor mount"}, msg});
         s->motors.push_back(std::move(m));
     }
+    if (!boosterOnly)
+        addTubeMotors(sd, stages, paths, whole, *s);
     for (const auto& [b, set] : sets) {
         // Each instance's motor, in the instance's mount (the body's frame is the rocket's here).
         const Motor* motor = sd.motors[sd.stageCount + b];
@@ -476,7 +556,7 @@ FlightSetup buildSetup(const ResolvedDesign& resolved, const FlightPerturbation&
     const std::vector<const Stage*> stages = stagesOf(*design.rocket);
     if (stages.empty())
         throw InputError({design.sourcePath, 0, "stages"}, "the rocket has no stage");
-    StagedDesign sd{resolved, perturbation, warnings, {}, {}, {}, 0, {}};
+    StagedDesign sd{resolved, perturbation, warnings, {}, {}, {}, 0, {}, {}};
     const SimulationOptions& o = design.options;
     for (size_t i = 0; i < stages.size(); ++i) {
         const bool bottom = i + 1 == stages.size();
@@ -502,6 +582,7 @@ FlightSetup buildSetup(const ResolvedDesign& resolved, const FlightPerturbation&
     }
     sd.stageCount = stages.size();
     sd.times = planStaging(sd.rules);
+    planTubeMotors(stages, sd);
     // Each booster set: lit at launch, separating by its own rule from the stage holding it
     // ("upper ignition": that stage's ignition, the stage above it in OpenRocket's order).
     for (const BoosterSet* set : separatingBoosterSets(*design.rocket)) {

@@ -66,12 +66,37 @@ std::vector<DesignReferences::SetMotor> resolveSetMotors(const Design& design)
     return out;
 }
 
-const Motor* DesignReferences::setMotor(const std::vector<int>& path) const
+std::vector<DesignReferences::SetMotor> resolveTubeMotors(const Design& design)
 {
-    for (const SetMotor& s : setMotors)
+    std::vector<DesignReferences::SetMotor> out;
+    design.rocket->visit([&](const Component& c) {
+        if (c.type() != ComponentType::InnerTube)
+            return;
+        const MountMotor& own = static_cast<const InnerTube&>(c).motor;
+        if (std::optional<Motor> m = resolveMountMotor(own.motor, own.motorRef, own.motorSettings, design))
+            out.push_back({indexPathOf(c), std::move(*m)});
+    });
+    return out;
+}
+
+namespace {
+const Motor* motorAt(const std::vector<DesignReferences::SetMotor>& motors, const std::vector<int>& path)
+{
+    for (const DesignReferences::SetMotor& s : motors)
         if (s.path == path)
             return &s.motor;
     return nullptr;
+}
+} // namespace
+
+const Motor* DesignReferences::setMotor(const std::vector<int>& path) const
+{
+    return motorAt(setMotors, path);
+}
+
+const Motor* DesignReferences::tubeMotor(const std::vector<int>& path) const
+{
+    return motorAt(tubeMotors, path);
 }
 
 namespace {
@@ -106,6 +131,7 @@ DesignReferences readReferences(const Design& design, const Motor* motor, Warnin
     r.motor = motor ? std::optional<Motor>(*motor) : resolveDesignMotor(design);
     r.stageMotors = resolveStageMotors(design);
     r.setMotors = resolveSetMotors(design);
+    r.tubeMotors = resolveTubeMotors(design);
 
     if (!design.conditions.atmosphereTable.empty())
         r.atmosphereTable = Atmosphere::fromTable(design.resolvePath(design.conditions.atmosphereTable), warnings);

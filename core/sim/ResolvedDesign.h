@@ -52,6 +52,10 @@ struct DesignReferences {
     };
     std::vector<SetMotor> setMotors;
     const Motor* setMotor(const std::vector<int>& path) const;
+    // The own motor of each inner tube that holds one (InnerTube::motor, model/InnerParts.h: a
+    // mount beside its stage's), its settings applied, by the tube's index path, as setMotors.
+    std::vector<SetMotor> tubeMotors;
+    const Motor* tubeMotor(const std::vector<int>& path) const;
     std::optional<DragTable> dragPowerOff, dragPowerOn;  // read for the table drag model only
     std::optional<Atmosphere> atmosphereTable;           // read when the conditions name one
     std::optional<WeatherSeries> weather;                // read when the conditions name a file
@@ -83,6 +87,9 @@ std::vector<std::optional<Motor>> resolveStageMotors(const Design& design);
 // The motors of the design's pod and booster sets, as DesignReferences::setMotors holds them.
 // Throws InputError.
 std::vector<DesignReferences::SetMotor> resolveSetMotors(const Design& design);
+// The own motors of the design's inner tubes, as DesignReferences::tubeMotors holds them.
+// Throws InputError.
+std::vector<DesignReferences::SetMotor> resolveTubeMotors(const Design& design);
 // The index path of `c` from the root of its tree.
 std::vector<int> indexPathOf(const Component& c);
 

@@ -59,4 +59,17 @@ std::vector<StageTimes> planStaging(const std::vector<StageRules>& stages)
     return t;
 }
 
+StageTimes mountTimes(const std::vector<StageRules>& stages, std::size_t j, const StageRules& mount)
+{
+    std::vector<StageRules> withMount = stages;
+    StageRules& r = withMount.at(j);
+    r.ignition = mount.ignition;
+    r.ignitionDelay_s = mount.ignitionDelay_s;
+    r.hasMotor = mount.hasMotor;
+    r.burnTime_s = mount.burnTime_s;
+    r.hasEjection = mount.hasEjection;
+    r.ejectionDelay_s = mount.ejectionDelay_s;
+    return planStaging(withMount)[j];
+}
+
 } // namespace loft

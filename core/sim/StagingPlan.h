@@ -7,6 +7,7 @@
 //
 // An event of a stage is seen by the stage above only while they are joined: a stage that
 // separated at its burnout never fires the ejection charge the stage above waits for.
+#include <cstddef>
 #include <limits>
 #include <vector>
 
@@ -31,5 +32,12 @@ struct StageTimes {
 
 // `stages` fore (index 0, the uppermost) to aft; the result in the same order.
 std::vector<StageTimes> planStaging(const std::vector<StageRules>& stages);
+
+// The times of one more motor of stage `j` (a mount beside the stage's, model/InnerParts.h
+// InnerTube::motor), lit by `mount`'s ignition rule (its ignition, ignitionDelay_s, hasMotor,
+// burnTime_s, hasEjection, ejectionDelay_s; its separation fields are ignored): stage j's times in
+// planStaging of `stages` with stage j's motor replaced by this one, so that every rule is timed
+// by the one plan. Its events light and separate nothing: the plan of `stages` stays the stages'.
+StageTimes mountTimes(const std::vector<StageRules>& stages, std::size_t j, const StageRules& mount);
 
 } // namespace loft
