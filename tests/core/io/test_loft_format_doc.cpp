@@ -5,6 +5,7 @@
 #include "io/LoftFile.h"
 #include "model/Assembly.h"
 #include "model/Component.h"
+#include "model/InnerParts.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
 #include "model/Rocket.h"
@@ -75,6 +76,7 @@ private slots:
     void everyKeyIsDocumented();
     void annotatedExampleIsValid();
     void configurationsExampleIsValid();
+    void mountMotorsExampleIsValid();
     void examplesUseLibraryMotors();
 };
 
@@ -175,6 +177,29 @@ void TestLoftFormatDoc::configurationsExampleIsValid()
     QVERIFY(strapOns.configurationMotors.at("Long burn").empty());
     QCOMPARE(d.simulations[1].configuration, std::string("Sustainer only"));
     QCOMPARE(d.simulations[1].motorRef, std::string("AeroTech:J350W"));
+    const std::string canonical = serializeLoft(d);
+    QCOMPARE(serializeLoft(parseLoft(canonical, "example.loft")), canonical);
+}
+
+// "Several motor mounts in a stage": the example is a valid file that means what its comments say.
+void TestLoftFormatDoc::mountMotorsExampleIsValid()
+{
+    const std::string xml = xmlBlock(section(docText(), "### Several motor mounts in a stage"));
+    QVERIFY(!xml.empty());
+    Warnings w;
+    const Design d = parseLoft(xml, "example.loft", &w);
+    QVERIFY2(w.empty(), w.empty() ? "" : w.front().text().c_str());
+    const Component& body = *d.rocket->child(0)->child(1);
+    const auto& core = static_cast<const InnerTube&>(*body.child(0));
+    const auto& air = static_cast<const InnerTube&>(*body.child(1));
+    QVERIFY(!core.hasOwnMotor());  // the stage's mount: the design's motor burns there
+    QCOMPARE(findMotorMount(*d.rocket->child(0)).tube, &core);
+    QCOMPARE(air.motor.motorRef, std::string("AeroTech:I211W"));
+    QCOMPARE(air.motor.ignitionEvent, IgnitionEvent::Automatic);
+    QCOMPARE(air.motor.ignitionDelay_s, 2.0);
+    QVERIFY(air.motor.plugged);
+    QCOMPARE(air.configurationMotors.at("Late").ignitionDelay_s, 4.0);
+    QCOMPARE(air.clusterOffsets().size(), size_t(3));
     const std::string canonical = serializeLoft(d);
     QCOMPARE(serializeLoft(parseLoft(canonical, "example.loft")), canonical);
 }

@@ -114,6 +114,7 @@ private slots:
     void rulesPerConfiguration();
     void switchedOffBoosterSetIsLeftOut();
     void rulesSurviveOrkLoftOrk();
+    void orkToLoftRoundTrip_data();
     void orkToLoftRoundTrip();
     void exportKeepsConfigurationsAndFlights_data();
     void exportKeepsConfigurationsAndFlights();
@@ -440,9 +441,18 @@ void TestOrkConfigurations::switchedOffStagesAreTheConfigurations()
     }
 }
 
+void TestOrkConfigurations::orkToLoftRoundTrip_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::newRow("Two stage high power rocket") << kOr + "/examples/Two stage high power rocket.ork";
+    // Its stage's second mount holds a motor of its own (air start) in each configuration.
+    QTest::newRow("Airstart timing") << kOr + "/examples/Airstart timing.ork";
+}
+
 void TestOrkConfigurations::orkToLoftRoundTrip()
 {
-    const std::string path = (kOr + "/examples/Two stage high power rocket.ork").toStdString();
+    QFETCH(QString, file);
+    const std::string path = file.toStdString();
     Warnings w;
     const Design d = readOrkFile(path, &w);
     QTemporaryDir dir;
@@ -501,12 +511,6 @@ void TestOrkConfigurations::exportKeepsConfigurationsAndFlights()
         qInfo("#%zu: apogee %.12g / %.12g m, %zu / %zu branches", i + 1, b.apogee_m, a.apogee_m, b.branches.size(),
               a.branches.size());
         QString why;
-        // A simulation motor folded from several OpenRocket motors (a cluster with others, motors
-        // lit later: OrkFile.h) has no digest and is written as one <motor> of the fold's
-        // designation, which no curve has: the export cannot carry it.
-        const SimulationCase& c = d.simulations[i];
-        if (c.motor && c.motor->digest.empty())
-            QEXPECT_FAIL("", "the simulation's motor is a fold of several motors, written as one", Continue);
         QVERIFY2(sameFlight(b, a, 1e-9, &why), qPrintable(QString("#%1: ").arg(i + 1) + why));
     }
 }
