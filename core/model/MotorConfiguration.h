@@ -2,9 +2,10 @@
 // Named motor configurations (OpenRocket's flight configurations): which motor each mount holds,
 // how each stage and booster set separates, how each recovery device deploys, and which stages and
 // booster sets fly. A design lists its configurations by name (Design::configurations); each
-// mount (a stage above the aft-most, a pod or booster set) may hold, per configuration name, the
-// motor it carries in that configuration (Stage::configurationMotors,
-// PodSet::configurationMotors); each stage and booster set its separation rule
+// mount (a stage above the aft-most, a pod or booster set, an inner tube beside its stage's mount)
+// may hold, per configuration name, the motor it carries in that configuration
+// (Stage::configurationMotors, PodSet::configurationMotors, InnerTube::configurationMotors); each
+// stage and booster set its separation rule
 // (configurationSeparations: SeparationRule, model/StagingEvents.h); each recovery device its
 // deployment (RecoveryDevice::configurationDeployments: Deployment). The entries live on the
 // part, so renaming a part needs nothing. A part without an entry for a configuration keeps its

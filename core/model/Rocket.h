@@ -37,7 +37,8 @@ protected:
 // motor_plugged: what the simulations list switches); every stage above it names its own here
 // (motorRef, motorSettings, motor_delay, motor_plugged), flown in that stage's motor mount
 // (findMotorMount of the stage). A stage above with no motor flies unpowered. The aft-most
-// stage's own motor fields are not used (its ignition is launch).
+// stage's own motor fields are not used (its ignition is launch). Other inner tubes of a stage
+// may hold motors of their own beside the stage's (InnerTube::motor, model/InnerParts.h).
 class Stage : public AssemblyOverrides {
 public:
     enum Property { SeparationEventP = AssemblyOverrides::Count, SeparationDelayP, IgnitionEventP,

@@ -11,7 +11,8 @@
 //    before configurations existed);
 //  - in each, the aft-most flying stage's mount holds that simulation motor, every stage above
 //    and every pod / booster set the motor it carries in the configuration (carriedMotor), with
-//    its delay ("none" when plugged) and, for a stage, its ignition event and delay; the stages
+//    its delay ("none" when plugged) and, for a stage, its ignition event and delay; every
+//    inner tube of a flying stage its own motor (InnerTube::motor) with its ignition; the stages
 //    and booster sets the configuration switches off are inactive. (Each part's separation and
 //    deployment in it, where they differ from the part's own, OrkWriter.cpp writes from
 //    `configuration`.)

@@ -14,8 +14,9 @@
 //    the as-built rules are the selected configuration's, which so needs none);
 //  - the stages and booster sets it switches off are its inactive stages, by name (made unique
 //    across both, as the configurations name them).
-// Each simulation's own motor is readOrkFlight's for it, the motors its aft-most flying stage
-// lights at launch folded into one (OrkFile.cpp assembleMotors).
+// Each simulation's own motor is readOrkFlight's for it, the first motor its aft-most flying
+// stage lights (OrkFile.cpp assembleMotors); each inner tube that holds a motor of its own in
+// some configuration (assignMountMotors) gets an entry for every configuration.
 //
 // What a configuration changes in OpenRocket beyond these is the selected simulation's in every
 // case: the import's per-flight substitutes (a motor Loft carries but does not fire, as mass; a

@@ -41,9 +41,12 @@
 //     stages, each mount's motor (manufacturer + designation, the curve picked by OpenRocket's
 //     <digest> among the bundled curves of that designation: OrkMotors.h), ejection delay,
 //     ignition event and delay, per-configuration deployment overrides of recovery devices.
-//     The motors lit at launch are folded into one motor (OrkFlight::motor; a pod's once per
-//     instance); the others (upper-stage clusters, other ignition events) are carried as mass
-//     and not fired. A recovery device
+//     The first motor the bottom stage lights is the design's motor (OrkFlight::motor); each
+//     other one it lights (at launch or after a delay) in an inner tube of its own is that
+//     tube's own motor (InnerTube::motor, model/InnerParts.h), with its ignition and delay; what
+//     still cannot be placed (motors in pods lit with it) is folded into the design's motor (a
+//     pod's once per instance), with a warning; the others (other ignition events) are carried
+//     as mass and not fired. A recovery device
 //     set to deploy at ejection never deploys if every motor is plugged (delay "none"), as in
 //     OpenRocket; one that never deploys ("never", or so plugged) stays packed
 //     (DeployEvent::Never), its packed mass aboard. Deployment events Loft does not
@@ -121,8 +124,9 @@ struct OrkStoredSimulation {
 // Everything needed to fly one stored simulation the way OpenRocket did, as far as Loft can.
 struct OrkFlight {
     Design design;                     // rocket of the flown configuration, conditions, options
-    // The configuration's motors folded into one Motor (a cluster of N: N times the thrust and
-    // mass; motors lit later in the same stage: the summed curve, mass and CG). Empty if the
+    // The bottom stage's motor: the first it lights (a cluster of N: N times the thrust and
+    // mass), with the motors that cannot burn in a mount of their own folded in (the summed
+    // curve, mass and CG; motors in other inner tubes are those tubes' own). Empty if the
     // configuration holds no motor that Loft found.
     std::optional<Motor> motor;
     const Motor* libraryMotor = nullptr;  // the primary motor's curve in the bundled library
@@ -161,7 +165,8 @@ OrkFlight readOrkFlight(const std::string& path, const std::string& simulation, 
 //    inactive stages;
 //  - Design::simulations: every stored simulation with OpenRocket's results, its
 //    configuration, and its motor that of the aft-most stage its configuration flies (the
-//    motors that stage lights at launch folded into one, Design::motor, as readOrkFlight's);
+//    first motor that stage lights, Design::motor, as readOrkFlight's; each other mount's own
+//    motor is that inner tube's, per configuration);
 //    the selected one active.
 // Flying simulation N of it (simulationDesign, then resolveDesign) flies readOrkFlight(N)'s
 // rocket except for the per-flight substitutes OrkDesignReader.cpp lists.

@@ -19,8 +19,10 @@
 // tolerance, drag model choice, Monte Carlo dispersions, wind levels' turbulence, inertia
 // overrides, the weather file, launch time and Monte Carlo launch window) have no OpenRocket
 // element and are listed as warnings (saveDesign, files/DesignFiles.h, first turns a weather
-// file's profile into what OpenRocket holds). A motor folded from several OpenRocket motors
-// (OrkFile.h) is written as one motor of its designation, which OpenRocket cannot find.
+// file's profile into what OpenRocket holds). Each mount's motor is written in its mount (an
+// inner tube's own motor too, with its ignition). A motor still folded from several OpenRocket
+// motors (OrkFile.h: motors in pods lit with the stage's) is written as one motor of its
+// designation, which OpenRocket cannot find.
 //
 // Units as in OpenRocket files: SI, angles in degrees except the wind direction (radians).
 // A motor reference that does not resolve is left out with a warning. Throws InputError if the

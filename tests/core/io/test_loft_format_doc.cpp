@@ -54,6 +54,22 @@ std::string xmlBlock(const std::string& section)
     return e == std::string::npos ? std::string() : section.substr(b + 7, e - b - 7);
 }
 
+// The first ```xml block of the section `heading`, read into `d`: false (with the reason
+// printed) when there is none or it reads with a warning.
+bool parseExample(const std::string& heading, Design* d)
+{
+    const std::string xml = xmlBlock(section(docText(), heading));
+    if (xml.empty()) {
+        qWarning("no xml block under %s", heading.c_str());
+        return false;
+    }
+    Warnings w;
+    *d = parseLoft(xml, "example.loft", &w);
+    for (const Warning& x : w)
+        qWarning("%s", x.text().c_str());
+    return w.empty();
+}
+
 void checkKeysListed(const std::string& doc, const std::string& heading,
                      const std::vector<PropertySpec>& specs, size_t from,
                      size_t to = static_cast<size_t>(-1))
@@ -149,11 +165,8 @@ void TestLoftFormatDoc::annotatedExampleIsValid()
 // "Motor configurations": the example is a valid file that means what its comments say.
 void TestLoftFormatDoc::configurationsExampleIsValid()
 {
-    const std::string xml = xmlBlock(section(docText(), "## Motor configurations"));
-    QVERIFY(!xml.empty());
-    Warnings w;
-    const Design d = parseLoft(xml, "example.loft", &w);
-    QVERIFY2(w.empty(), w.empty() ? "" : w.front().text().c_str());
+    Design d;
+    QVERIFY(parseExample("## Motor configurations", &d));
     QCOMPARE(d.configurations.size(), size_t(3));
     QCOMPARE(d.configuration, std::string("Long burn"));
     QCOMPARE(d.configurations[1].inactiveStages, std::vector<std::string>{"Booster"});
@@ -184,11 +197,8 @@ void TestLoftFormatDoc::configurationsExampleIsValid()
 // "Several motor mounts in a stage": the example is a valid file that means what its comments say.
 void TestLoftFormatDoc::mountMotorsExampleIsValid()
 {
-    const std::string xml = xmlBlock(section(docText(), "### Several motor mounts in a stage"));
-    QVERIFY(!xml.empty());
-    Warnings w;
-    const Design d = parseLoft(xml, "example.loft", &w);
-    QVERIFY2(w.empty(), w.empty() ? "" : w.front().text().c_str());
+    Design d;
+    QVERIFY(parseExample("### Several motor mounts in a stage", &d));
     const Component& body = *d.rocket->child(0)->child(1);
     const auto& core = static_cast<const InnerTube&>(*body.child(0));
     const auto& air = static_cast<const InnerTube&>(*body.child(1));
