@@ -1,5 +1,7 @@
 #include "sim/StackStability.h"
 
+#include "model/Assembly.h"
+#include "model/PodSet.h"
 #include "sim/MotorSetup.h"
 #include "util/InputError.h"
 
@@ -10,16 +12,30 @@ namespace {
 // The loaded motors of the stack's stages, each in its own stage's mount (the aft-most stage of
 // the whole rocket holds the design's motor).
 MassProperties loadedMotors(const Rocket& stack, size_t allStages, const Motor* designMotor,
-                            const std::vector<const Motor*>& stageMotors, bool* any)
+                            const std::vector<const Motor*>& stageMotors,
+                            const std::vector<DesignReferences::SetMotor>* tubeMotors, bool* any)
 {
     MassProperties mass;
     *any = false;
     for (size_t i = 0; i < stack.childCount(); ++i) {
+        const Component& stage = *stack.child(i);
+        // The motors of the mounts beside the stage's, each in its own tube (the stack starts at
+        // stage 0, so its index paths are the whole rocket's).
+        if (tubeMotors)
+            visitOwnParts(stage, [&](const Component& c) {
+                if (c.type() != ComponentType::InnerTube)
+                    return;
+                const std::vector<int> path = indexPathOf(c);
+                for (const DesignReferences::SetMotor& t : *tubeMotors)
+                    if (t.path == path) {
+                        mass += motorMassInMount(t.motor, mountInfo(c), 0);
+                        *any = true;
+                    }
+            });
         const bool aftMost = i + 1 == allStages;
         const Motor* m = aftMost ? designMotor : i < stageMotors.size() ? stageMotors[i] : nullptr;
         if (!m)
             continue;
-        const Component& stage = *stack.child(i);
         const MotorMountInfo mount = findMotorMount(stage);
         if (!mount.found)
             throw InputError({"", 0, "motor mount"}, "stage '" + stage.name() + "' has no tube to hold its motor");
@@ -33,7 +49,8 @@ MassProperties loadedMotors(const Rocket& stack, size_t allStages, const Motor* 
 
 std::vector<StackStability> stackStability(const Rocket& rocket, const Motor* designMotor,
                                            const std::vector<const Motor*>& stageMotors, double mach,
-                                           double alpha_rad)
+                                           double alpha_rad,
+                                           const std::vector<DesignReferences::SetMotor>* tubeMotors)
 {
     std::vector<StackStability> out;
     const size_t n = rocket.childCount();
@@ -59,7 +76,7 @@ std::vector<StackStability> stackStability(const Rocket& rocket, const Motor* de
             s.name += (i ? " + " : "") + rocket.child(i)->name();
         try {
             const std::unique_ptr<Rocket> stack = rocketOfStages(rocket, 0, count - 1);
-            s.motorMass = loadedMotors(*stack, n, designMotor, stageMotors, &s.hasMotor);
+            s.motorMass = loadedMotors(*stack, n, designMotor, stageMotors, tubeMotors, &s.hasMotor);
             s.report = computeStability(*stack, s.hasMotor ? &s.motorMass : nullptr, mach, alpha_rad);
         } catch (const InputError& e) {
             s.error = e.message();

@@ -11,6 +11,7 @@
 #include "aero/Stability.h"
 #include "model/Rocket.h"
 #include "motor/Motor.h"
+#include "sim/ResolvedDesign.h"
 
 #include <optional>
 #include <string>
@@ -31,9 +32,12 @@ struct StackStability {
 // stages S, B1, B2: S+B1+B2, S+B1, S). `designMotor` burns in the aft-most stage (findDesignMotorMount);
 // `stageMotors[i]` in stage i (above the aft-most; missing entries: no motor). A rocket without a
 // stage gives one entry, the rocket as a whole with the design's motor. Never throws: each
-// stack's problem goes to its `error`.
+// stack's problem goes to its `error`. `tubeMotors` (resolveTubeMotors of the design; null: none)
+// are the own motors of the inner tubes beside each stage's mount (model/InnerParts.h), each
+// loaded in its tube, as the flight carries them.
 std::vector<StackStability> stackStability(const Rocket& rocket, const Motor* designMotor,
                                            const std::vector<const Motor*>& stageMotors, double mach,
-                                           double alpha_rad);
+                                           double alpha_rad,
+                                           const std::vector<DesignReferences::SetMotor>* tubeMotors = nullptr);
 
 } // namespace loft

@@ -13,7 +13,7 @@
 //   the file-only motor's CG): A's tube ends at the body's aft end, x = 1.3 m, so A spans
 //   1.0 .. 1.3 m (CG 1.15 m); B's tubes end there too, B spans 1.1 .. 1.3 m (CG 1.2 m);
 // - an air start (B lit 2 s after launch): no B thrust before 2 s, B's curve shifted by 2 s after.
-// And the file form: the round trip keeps the bytes, bad numbers are errors naming file, line
+// The stack's stability carries both motors loaded. And the file form: the round trip keeps the bytes, bad numbers are errors naming file, line
 // and field, a motor of its own in the stage's own mount is refused when flying.
 #include "ExpectInputError.h"
 #include "NearCompare.h"
@@ -23,6 +23,7 @@
 #include "sim/FlightSetup.h"
 #include "sim/FlightSimulator.h"
 #include "sim/MotorSetup.h"
+#include "sim/StackStability.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -122,6 +123,14 @@ private slots:
         LOFT_COMPARE_ABS(s.massAt(0).ixx_kgm2 - axial.massAt(0).ixx_kgm2, 2.7e-4, 1e-12);
         // After both burnouts: dry + 0.1 + 2 * 0.1 kg.
         LOFT_COMPARE_ABS(s.massAt(3).mass_kg, s.dry.mass_kg + 0.3, 1e-12);
+        // The stability of the stack carries both loaded, as the flight: 0.2 + 2 * 0.15 kg.
+        const ResolvedDesign r = resolveDesign(readLoftFile(f.write("design.loft", design(kLitAtLaunch))));
+        const std::vector<DesignReferences::SetMotor> tubes = resolveTubeMotors(r.design);
+        const std::vector<StackStability> stacks = stackStability(*r.design.rocket, &*r.refs->motor, {}, 0.3, 0, &tubes);
+        QCOMPARE(stacks.size(), size_t(1));
+        QVERIFY2(stacks[0].error.empty(), stacks[0].error.c_str());
+        LOFT_COMPARE_ABS(stacks[0].motorMass.mass_kg, 0.5, 1e-12);
+        LOFT_COMPARE_ABS(stacks[0].motorMass.cg_m, (0.2 * 1.15 + 0.3 * 1.2) / 0.5, 1e-9);
     }
 
     void airStartedMountIsShiftedByItsDelay()

@@ -6,7 +6,9 @@
 #include "model/Assembly.h"
 #include "motor/MotorFile.h"
 #include "motor/MotorLibrary.h"
+#include "model/InnerParts.h"
 #include "ork/OrkFile.h"
+#include "sim/FlightSetup.h"
 #include "ork/OrkMotors.h"
 
 #include <QFile>
@@ -190,18 +192,42 @@ void TestOrkMotors::laterIgnitionsAddUp()
 
 void TestOrkMotors::configurationsFlyTheirMotors()
 {
-    // Airstart timing.ork: every configuration lights the K550W at launch and three I211W
-    // later; the folded motor has their summed impulse.
+    // Airstart timing.ork: every configuration lights the K550W at launch in "54mm center" (the
+    // design's motor) and three I211W in the 3-tube cluster "38mm airstart", its own motor (no
+    // fold): lit at launch after the configuration's delay, read by hand from the file's
+    // <ignitionconfiguration>s of each simulation's configid: 0, 1, 2, 4 and 6 s. The flight
+    // burns K550W + 3 x I211W.
     const std::string path = (kShared + "/openrocket/examples/Airstart timing.ork").toStdString();
     const MotorLibrary& lib = MotorLibrary::bundled();
-    const double expected = lib.findByDigest("822e1d4e")->totalImpulse_ns() + 3 * lib.findByDigest("6f055ac9")->totalImpulse_ns();
+    const Motor& k550 = *lib.findByDigest("822e1d4e");
+    const Motor& i211 = *lib.findByDigest("6f055ac9");
+    const double delays[] = {0, 1, 2, 4, 6};
     for (int sim = 1; sim <= 5; ++sim) {
         Warnings w;
         const OrkFlight f = readOrkFlight(path, std::to_string(sim), &w);
         QVERIFY(f.motor);
-        QCOMPARE(f.burnCount, 4);
-        LOFT_COMPARE_REL(f.motor->totalImpulse_ns(), expected, 1e-6);
+        QCOMPARE(f.burnCount, 1);
+        QCOMPARE(f.motor->digest, k550.digest);
         QVERIFY(f.fullyModelled());
+        for (const Warning& x : w)
+            QVERIFY2(x.message.find("combined motor") == std::string::npos, x.text().c_str());
+        const InnerTube* air = nullptr;
+        f.design.rocket->visit([&](const Component& c) {
+            if (c.name() == "38mm airstart")
+                air = static_cast<const InnerTube*>(&c);
+        });
+        QVERIFY(air && air->hasOwnMotor());
+        QCOMPARE(air->motor.motor->digest, i211.digest);
+        QCOMPARE(air->motor.ignitionDelay_s, delays[sim - 1]);
+        QVERIFY(air->motor.plugged);  // delay "none"
+        Design d = f.design;
+        d.motor = std::make_shared<const Motor>(*f.motor);
+        const FlightSetup s = makeFlightSetup(resolveDesign(d));
+        QCOMPARE(s.motors.size(), size_t(2));
+        QCOMPARE(s.motors[1].copies(), 3);
+        QCOMPARE(s.motors[1].ignition_s, delays[sim - 1]);
+        LOFT_COMPARE_REL(s.motors[0].motor.totalImpulse_ns() + 3 * s.motors[1].motor.totalImpulse_ns(),
+                         k550.totalImpulse_ns() + 3 * i211.totalImpulse_ns(), 1e-12);
     }
     // The two-stage HP rocket: the booster's motor is the design's, the sustainer's is its
     // stage's, lit at the booster's burnout; the booster separates at its burnout (Simulation 1's
