@@ -392,6 +392,15 @@ void TestOrkImport::launchMassAndCgEqualOpenRockets()
                 for (int i = 0; i < b->instanceCount(); ++i)
                     m += copiesAt({ms.mass_kg, mount.aftX_m - b->motor->length_m + ms.cg_m, 0, 0}, mount.instances);
             });
+            // Each inner tube's own motor (a mount beside its stage's), one per cluster tube.
+            f.design.rocket->visit([&](const Component& c) {
+                if (c.type() != ComponentType::InnerTube || !static_cast<const InnerTube&>(c).motor.motor)
+                    return;
+                const Motor& motor = *static_cast<const InnerTube&>(c).motor.motor;
+                const MotorMountInfo mount = mountInfo(c);
+                const MotorMassState ms = motor.massState(0);
+                m += copiesAt({ms.mass_kg, mount.aftX_m - motor.length_m + ms.cg_m, 0, 0}, mount.instances);
+            });
             const QString where = QFileInfo(file).fileName() + " / " + QString::fromStdString(s.name);
             QVERIFY2(std::abs(m.mass_kg - s.launchMass_kg) <= 0.015 * s.launchMass_kg,
                      qPrintable(where + QString(": mass %1 kg, OpenRocket %2 kg").arg(m.mass_kg).arg(s.launchMass_kg)));
