@@ -5,6 +5,7 @@
 #include "io/LoftFile.h"
 #include "model/Assembly.h"
 #include "model/Component.h"
+#include "model/InnerParts.h"
 #include "model/PodSet.h"
 #include "model/RecoveryDevice.h"
 #include "model/Rocket.h"
@@ -53,6 +54,22 @@ std::string xmlBlock(const std::string& section)
     return e == std::string::npos ? std::string() : section.substr(b + 7, e - b - 7);
 }
 
+// The first ```xml block of the section `heading`, read into `d`: false (with the reason
+// printed) when there is none or it reads with a warning.
+bool parseExample(const std::string& heading, Design* d)
+{
+    const std::string xml = xmlBlock(section(docText(), heading));
+    if (xml.empty()) {
+        qWarning("no xml block under %s", heading.c_str());
+        return false;
+    }
+    Warnings w;
+    *d = parseLoft(xml, "example.loft", &w);
+    for (const Warning& x : w)
+        qWarning("%s", x.text().c_str());
+    return w.empty();
+}
+
 void checkKeysListed(const std::string& doc, const std::string& heading,
                      const std::vector<PropertySpec>& specs, size_t from,
                      size_t to = static_cast<size_t>(-1))
@@ -75,6 +92,7 @@ private slots:
     void everyKeyIsDocumented();
     void annotatedExampleIsValid();
     void configurationsExampleIsValid();
+    void mountMotorsExampleIsValid();
     void examplesUseLibraryMotors();
 };
 
@@ -147,11 +165,8 @@ void TestLoftFormatDoc::annotatedExampleIsValid()
 // "Motor configurations": the example is a valid file that means what its comments say.
 void TestLoftFormatDoc::configurationsExampleIsValid()
 {
-    const std::string xml = xmlBlock(section(docText(), "## Motor configurations"));
-    QVERIFY(!xml.empty());
-    Warnings w;
-    const Design d = parseLoft(xml, "example.loft", &w);
-    QVERIFY2(w.empty(), w.empty() ? "" : w.front().text().c_str());
+    Design d;
+    QVERIFY(parseExample("## Motor configurations", &d));
     QCOMPARE(d.configurations.size(), size_t(3));
     QCOMPARE(d.configuration, std::string("Long burn"));
     QCOMPARE(d.configurations[1].inactiveStages, std::vector<std::string>{"Booster"});
@@ -175,6 +190,26 @@ void TestLoftFormatDoc::configurationsExampleIsValid()
     QVERIFY(strapOns.configurationMotors.at("Long burn").empty());
     QCOMPARE(d.simulations[1].configuration, std::string("Sustainer only"));
     QCOMPARE(d.simulations[1].motorRef, std::string("AeroTech:J350W"));
+    const std::string canonical = serializeLoft(d);
+    QCOMPARE(serializeLoft(parseLoft(canonical, "example.loft")), canonical);
+}
+
+// "Several motor mounts in a stage": the example is a valid file that means what its comments say.
+void TestLoftFormatDoc::mountMotorsExampleIsValid()
+{
+    Design d;
+    QVERIFY(parseExample("### Several motor mounts in a stage", &d));
+    const Component& body = *d.rocket->child(0)->child(1);
+    const auto& core = static_cast<const InnerTube&>(*body.child(0));
+    const auto& air = static_cast<const InnerTube&>(*body.child(1));
+    QVERIFY(!core.hasOwnMotor());  // the stage's mount: the design's motor burns there
+    QCOMPARE(findMotorMount(*d.rocket->child(0)).tube, &core);
+    QCOMPARE(air.motor.motorRef, std::string("AeroTech:I211W"));
+    QCOMPARE(air.motor.ignitionEvent, IgnitionEvent::Automatic);
+    QCOMPARE(air.motor.ignitionDelay_s, 2.0);
+    QVERIFY(air.motor.plugged);
+    QCOMPARE(air.configurationMotors.at("Late").ignitionDelay_s, 4.0);
+    QCOMPARE(air.clusterOffsets().size(), size_t(3));
     const std::string canonical = serializeLoft(d);
     QCOMPARE(serializeLoft(parseLoft(canonical, "example.loft")), canonical);
 }
