@@ -67,7 +67,7 @@ LiveAnalysis::LiveAnalysis(DesignDocument* doc, QObject* parent) : QObject(paren
         if (flags & (ChangeMotor | ChangeSimulations | ChangeDocument | ChangeTree))
             configMotorRead_ = false;  // a motor, a mount or the list changed: read it again
         if (flags & (ChangeMotor | ChangeSimulations | ChangeDocument | ChangeTree | ChangeConfigurations))
-            configStagesRead_ = false;
+            configStagesRead_ = tubeMotorsRead_ = false;
         if (flags & kRelevant)
             recompute();
     });
@@ -89,7 +89,7 @@ void LiveAnalysis::setConfiguration(int simulation)
     configuration_ = simulation;
     configMotorRead_ = false;
     named_.reset();  // the simulation's own configuration
-    configStagesRead_ = false;
+    configStagesRead_ = tubeMotorsRead_ = false;
     recompute();
 }
 
@@ -98,7 +98,7 @@ void LiveAnalysis::setNamedConfiguration(std::optional<std::string> name)
     if (name == named_)
         return;
     named_ = std::move(name);
-    configStagesRead_ = false;
+    configStagesRead_ = tubeMotorsRead_ = false;
     recompute();
 }
 
@@ -201,7 +201,21 @@ void LiveAnalysis::recompute()
                     a.motors.push_back(shown(*m, mount));
         if (aftShown)
             a.motors.push_back(*aftShown);
-        a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0);
+        // The inner tubes' own motors (model/InnerParts.h), loaded in their tubes, as the flight
+        // carries them; read once per design or configuration, by the flight's rules.
+        if (!tubeMotorsRead_) {
+            tubeMotorsRead_ = true;
+            tubeMotors_.clear();
+            tubeMotorsError_.clear();
+            try {
+                tubeMotors_ = resolveTubeMotors(flown ? *flown : doc_->design());
+            } catch (const InputError& e) {
+                tubeMotorsError_ = QString::fromStdString(e.what());
+            }
+        }
+        if (!tubeMotorsError_.isEmpty())
+            throw InputError({"", 0, "motor"}, tubeMotorsError_.toStdString());
+        a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0, &tubeMotors_);
         if (!a.stacks.empty() && a.stacks.front().error.empty())
             a.stability = a.stacks.front().report;
         else

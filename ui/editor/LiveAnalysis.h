@@ -109,6 +109,9 @@ private:
     bool configStagesRead_ = false;
     std::vector<std::optional<Motor>> configStageMotors_;
     QString configStagesError_;
+    bool tubeMotorsRead_ = false;  // tubeMotors_ as resolveTubeMotors gives them (sim/ResolvedDesign.h)
+    std::vector<DesignReferences::SetMotor> tubeMotors_;
+    QString tubeMotorsError_;
 };
 
 // The drawable inner parts of a rocket (absolute positions).

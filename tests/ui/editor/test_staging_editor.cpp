@@ -7,6 +7,7 @@
 // page's banner names what is not simulated as designed.
 #include "DesignDocument.h"
 #include "MainWindow.h"
+#include "NearCompare.h"
 #include "UiTestSupport.h"
 #include "editor/ComponentActions.h"
 #include "editor/DesignEditorPage.h"
@@ -21,7 +22,9 @@
 #include "model/Assembly.h"
 #include "motors/MotorAssignment.h"
 #include "motors/MotorBrowser.h"
+#include "sim/FlightSetup.h"
 #include "sim/MotorSetup.h"
+#include "sim/ResolvedDesign.h"
 #include "widgets/QuantityField.h"
 #include "widgets/UnitSystem.h"
 #include "commands/SetMotorCommand.h"
@@ -254,6 +257,23 @@ private slots:
         QCOMPARE(panel.stackText(1, 3), u.format(ref.cp_m, Quantity::Length));
         QCOMPARE(panel.stackText(1, 4), QStringLiteral("%1\u00a0cal").arg(ref.margin_cal, 0, 'f', 2));
         QVERIFY(panel.stackText(0, 4) != panel.stackText(1, 4));
+    }
+
+    void stabilityCarriesTheMountsOwnMotors()
+    {
+        // Airstart timing.ork: the K550W in the stage's mount and three I211W in a cluster tube
+        // of their own (model/InnerParts.h InnerTube::motor). The panel's launch mass is the one
+        // the flight starts with (FlightSetup::massAt(0): every motor loaded at its place), not
+        // the K550W's alone.
+        DesignDocument doc;
+        doc.open(QStringLiteral(LOFT_SHARED_DIR "/openrocket/examples/Airstart timing.ork"));
+        LiveAnalysis analysis(&doc);
+        QVERIFY(!analysis.current().stacks.empty());
+        QVERIFY2(analysis.current().stacks.front().error.empty(), analysis.current().stacks.front().error.c_str());
+        const double panel = analysis.current().stacks.front().report.mass_kg;
+        const FlightSetup s = makeFlightSetup(resolveDesign(doc.design()));
+        QVERIFY(s.motors.size() >= 2);
+        LOFT_COMPARE_REL(panel, s.massAt(0).mass_kg, 1e-9);
     }
 
     void flightPageBannerNamesWhatIsNotSimulatedAsDesigned()
