@@ -47,14 +47,18 @@ if(LOFT_LTO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_BUILD_TYPE STREQU
   # The archives' symbol index must include the intermediate code: GCC's wrappers of ar/ranlib.
   set(CMAKE_AR "${CMAKE_CXX_COMPILER_AR}")
   set(CMAKE_RANLIB "${CMAKE_CXX_COMPILER_RANLIB}")
-  # GCC's linker plugin runs link-time optimisation on any link that meets intermediate code,
-  # -flto or not: every link says -fno-lto (the fat objects' ordinary code) unless it is one of
-  # the programs, whose -flto=auto comes after it and wins.
-  add_link_options(-fno-lto)
 endif()
 function(loft_optimize_at_link target)
   if(LOFT_LTO_ACTIVE)
     target_link_options(${target} PRIVATE -flto=auto)
+  endif()
+endfunction()
+# GCC's linker plugin runs link-time optimisation on any link that meets intermediate code,
+# -flto or not, so the test executables say -fno-lto (the fat objects' ordinary code). Only on
+# them: a -fno-lto on a program's link turns its -flto=auto off, wherever the two stand.
+function(loft_link_without_lto target)
+  if(LOFT_LTO_ACTIVE)
+    target_link_options(${target} PRIVATE -fno-lto)
   endif()
 endfunction()
 

@@ -11,6 +11,7 @@ function(loft_add_test source label link)
   get_filename_component(name "${source}" NAME_WE)
   add_executable(${name} "${source}")
   target_link_libraries(${name} PRIVATE ${link} Qt6::Test)
+  loft_link_without_lto(${name})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
   target_compile_definitions(${name} PRIVATE
