@@ -1,5 +1,6 @@
 #include "ork/OrkFile.h"
 
+#include "model/Assembly.h"
 #include "model/BodyTube.h"
 #include "model/InnerParts.h"
 #include "model/PodSet.h"
@@ -127,32 +128,59 @@ Stage* stageOf(Component* c)
     return static_cast<Stage*>(c);
 }
 
-// An upper stage's motor as that stage's own (Stage::motor), with its ignition rule and ejection
-// delay; a cluster's N motors fly one in each tube (sim/FlightSetup.h: MountedMotor::instances).
-// False if no Loft stage holds the mount, or the mount is inside a pod or booster set.
-bool assignStageMotor(const OrkXmlContext& ctx, const OrkMountedMotor& m, const Motor& single)
+// OpenRocket's ignition event of a stage's motor as Loft's; an unknown one is Automatic, with a
+// warning naming the stage.
+IgnitionEvent orkIgnitionEvent(const OrkXmlContext& ctx, const OrkMountedMotor& m, const std::string& stageName)
 {
-    Stage* stage = stageOf(m.mount);
-    if (!stage || instanceMultiplier(*m.mount) > 1)
-        return false;
-    // A cluster's motors sit one in each of its tubes (the tube's cluster properties).
-    const Motor& motor = single;
     static const std::pair<const char*, IgnitionEvent> events[] = {
         {"automatic", IgnitionEvent::Automatic}, {"launch", IgnitionEvent::Launch},
         {"burnout", IgnitionEvent::LowerBurnout}, {"ejection", IgnitionEvent::LowerEjection},
         {"never", IgnitionEvent::Never}};
-    IgnitionEvent e = IgnitionEvent::Automatic;
-    bool known = false;
     for (const auto& [name, value] : events)
-        if (m.ignitionEvent == name) {
-            e = value;
-            known = true;
-        }
-    if (!known)
-        ctx.warn({}, "motor", "ignition at '" + m.ignitionEvent + "' is not supported; Loft lights the motor of stage '"
-                                  + stage->name() + "' automatically");
+        if (m.ignitionEvent == name)
+            return value;
+    ctx.warn({}, "motor", "ignition at '" + m.ignitionEvent + "' is not supported; Loft lights the motor of stage '"
+                              + stageName + "' automatically");
+    return IgnitionEvent::Automatic;
+}
+
+// A motor of an inner tube of its own (model/InnerParts.h InnerTube::motor): the library curve,
+// the file's ejection charge, and the given ignition rule.
+MountMotor orkMountMotor(const OrkMountedMotor& m, const Motor& motor, IgnitionEvent event, double ignitionDelay_s)
+{
+    MountMotor mm;
+    mm.motor = std::make_shared<const Motor>(motor);
+    mm.motorRef = orkMotorReference(motor);
+    mm.plugged = !m.ref.delay_s;
+    mm.ejectionDelay_s = m.ref.delay_s ? std::clamp(*m.ref.delay_s, 0.0, 100.0) : 0.0;
+    mm.ignitionEvent = event;
+    mm.ignitionDelay_s = std::clamp(ignitionDelay_s, 0.0, 1000.0);
+    return mm;
+}
+
+// An upper stage's motor as that stage's own (Stage::motor), with its ignition rule and ejection
+// delay; a cluster's N motors fly one in each tube (sim/FlightSetup.h: MountedMotor::instances).
+// A second motor of the stage, in an inner tube of its own beside the stage's mount, becomes
+// that tube's own motor with its own ignition rule (before, it replaced the first one).
+// False if no Loft stage holds the mount, the mount is inside a pod or booster set, or the stage
+// has its motor and this one cannot be its tube's.
+bool assignStageMotor(const OrkXmlContext& ctx, const OrkMountedMotor& m, const Motor& motor)
+{
+    Stage* stage = stageOf(m.mount);
+    if (!stage || instanceMultiplier(*m.mount) > 1)
+        return false;
+    const IgnitionEvent e = orkIgnitionEvent(ctx, m, stage->name());
+    if (stage->motor) {
+        if (m.mount->type() != ComponentType::InnerTube || findMotorMount(*stage).tube == m.mount)
+            return false;
+        auto& tube = static_cast<InnerTube&>(*m.mount);
+        if (tube.hasOwnMotor())
+            return false;
+        tube.motor = orkMountMotor(m, motor, e, m.ignitionDelay_s);
+        return true;
+    }
     stage->motor = std::make_shared<const Motor>(motor);
-    stage->motorRef = orkMotorReference(single);
+    stage->motorRef = orkMotorReference(motor);
     PropertySet& p = stage->mutableProps();
     p.set(Stage::IgnitionEventP, static_cast<int>(e));
     p.set(Stage::IgnitionDelayP, std::clamp(m.ignitionDelay_s, 0.0, 1000.0));
@@ -231,15 +259,9 @@ void assignMountMotors(std::vector<OrkBurn>& burns, std::vector<const OrkMounted
             keptUsed.push_back(used[i]);
             continue;
         }
-        auto& tube = static_cast<InnerTube&>(*m.mount);
-        MountMotor mm;
-        mm.motor = std::make_shared<const Motor>(*burns[i].motor);
-        mm.motorRef = orkMotorReference(*burns[i].motor);
-        mm.plugged = !m.ref.delay_s;
-        mm.ejectionDelay_s = m.ref.delay_s ? std::clamp(*m.ref.delay_s, 0.0, 100.0) : 0.0;
-        mm.ignitionEvent = m.ignitionEvent == "launch" ? IgnitionEvent::Launch : IgnitionEvent::Automatic;
-        mm.ignitionDelay_s = std::clamp(burns[i].ignition_s, 0.0, 1000.0);
-        tube.motor = std::move(mm);
+        static_cast<InnerTube&>(*m.mount).motor = orkMountMotor(
+            m, *burns[i].motor, m.ignitionEvent == "launch" ? IgnitionEvent::Launch : IgnitionEvent::Automatic,
+            burns[i].ignition_s);
         unfolded.insert(m.mount);  // a cluster keeps its tubes: one copy in each
     }
     burns = std::move(keptBurns);
@@ -438,6 +460,7 @@ OrkFlight buildOrkFlight(const std::string& path, const OrkFlightRequest& reques
         }
     }
     assembleMotors(ctx, rocket, f);
+    limitToFieldRanges(ctx, *f.design.rocket);
     if (!f.motor && !config.id.empty()) {
         bool stageMotor = false;  // an upper stage's own motor, lit at launch or later
         for (const auto& c : f.design.rocket->children())

@@ -52,6 +52,10 @@ struct OrkRocket {
 // aft end plus the tube's motor overhang. OpenRocket carries them as mass, too.
 void addUnfiredMotorMass(Component& mount, const Motor& m, int count);
 
+// Brings every field of the tree into its range (PropertySpec) with a warning each, so that the
+// imported design saved as .loft reads back. Run after the last mass pass (addUnfiredMotorMass).
+void limitToFieldRanges(const OrkXmlContext& ctx, Component& root);
+
 // Automatic radii are resolved from the neighbouring parts, whatever the format stored after
 // "auto" (see OrkRocketBuilder::resolveBodyRadii).
 // Throws InputError if the rocket has no stage or no body component in any active stage.

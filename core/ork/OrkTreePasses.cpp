@@ -390,3 +390,34 @@ void materializeAssemblyOverride(Component& a)
     p.set(AssemblyOverrides::OverrideCgP, 0);
 }
 } // namespace loft::ork_detail
+
+namespace loft {
+
+// The import's mass passes (overrides, clusters, assembly overrides, unfired motors) write
+// products of the file's numbers unchecked, and a product can leave a field's range (a part's
+// mass override of 5283495 kg, found by fuzzing the import): the design would fly, but saved as
+// .loft it would not open again. Every field outside its range is brought to the nearest bound
+// (a value no bound can repair, to the field's default), with a warning naming the part.
+void limitToFieldRanges(const OrkXmlContext& ctx, Component& root)
+{
+    root.visitMutable([&](Component& c) {
+        PropertySet& p = c.mutableProps();
+        for (int i = 0; i < static_cast<int>(p.size()); ++i) {
+            const double v = p.get(i);
+            const std::string why = p.validate(i, v);
+            if (why.empty())
+                continue;
+            const PropertySpec& s = p.specs()[static_cast<std::size_t>(i)];
+            double limited = std::isfinite(v) ? std::clamp(v, s.min, s.max) : s.defaultValue;
+            if (!p.validate(i, limited).empty())
+                limited = s.defaultValue;
+            p.set(i, limited);
+            if (Warnings* w = ctx.warnings())
+                w->push_back({{ctx.fileName(), 0, c.name() + "/" + s.key},
+                              s.label + " " + why + " (after the file's overrides were applied); limited to "
+                                  + std::to_string(limited)});
+        }
+    });
+}
+
+} // namespace loft

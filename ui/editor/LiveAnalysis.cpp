@@ -65,9 +65,9 @@ LiveAnalysis::LiveAnalysis(DesignDocument* doc, QObject* parent) : QObject(paren
 {
     connect(doc, &DesignDocument::changed, this, [this](unsigned flags) {
         if (flags & (ChangeMotor | ChangeSimulations | ChangeDocument | ChangeTree))
-            configMotorRead_ = false;  // a motor, a mount or the list changed: read it again
+            configMotor_.reset();  // a motor, a mount or the list changed: read it again
         if (flags & (ChangeMotor | ChangeSimulations | ChangeDocument | ChangeTree | ChangeConfigurations))
-            configStagesRead_ = tubeMotorsRead_ = false;
+            resetConfigurationMotors();
         if (flags & kRelevant)
             recompute();
     });
@@ -87,9 +87,9 @@ void LiveAnalysis::setConfiguration(int simulation)
     if (simulation == configuration_)
         return;
     configuration_ = simulation;
-    configMotorRead_ = false;
+    configMotor_.reset();
     named_.reset();  // the simulation's own configuration
-    configStagesRead_ = tubeMotorsRead_ = false;
+    resetConfigurationMotors();
     recompute();
 }
 
@@ -98,7 +98,7 @@ void LiveAnalysis::setNamedConfiguration(std::optional<std::string> name)
     if (name == named_)
         return;
     named_ = std::move(name);
-    configStagesRead_ = tubeMotorsRead_ = false;
+    resetConfigurationMotors();
     recompute();
 }
 
@@ -118,19 +118,16 @@ const Motor* LiveAnalysis::configurationMotor(QString* error)
     if (configuration_ < 0 || configuration_ == d.activeSimulation
         || configuration_ >= static_cast<int>(d.simulations.size()))
         return doc_->motor();
-    if (!configMotorRead_) {
-        configMotorRead_ = true;
-        configMotor_.reset();
-        configMotorError_.clear();
-        try {
-            // The same reading rules as the flight (sim/ResolvedDesign.h).
-            configMotor_ = resolveDesignMotor(simulationDesign(d, configuration_));
-        } catch (const InputError& e) {
-            configMotorError_ = QString::fromStdString(e.what());
-        }
-    }
-    *error = configMotorError_;
-    return configMotor_ ? &*configMotor_ : nullptr;
+    // The same reading rules as the flight (sim/ResolvedDesign.h).
+    const std::optional<Motor>& m = configMotor_.get([&] { return resolveDesignMotor(simulationDesign(d, configuration_)); });
+    *error = configMotor_.error();
+    return m ? &*m : nullptr;
+}
+
+void LiveAnalysis::resetConfigurationMotors()
+{
+    configStageMotors_.reset();
+    tubeMotors_.reset();
 }
 
 void LiveAnalysis::recompute()
@@ -177,19 +174,10 @@ void LiveAnalysis::recompute()
         // numbers are the panel's.
         std::vector<const Motor*> upper;
         if (flown) {
-            if (!configStagesRead_) {
-                configStagesRead_ = true;
-                configStageMotors_.clear();
-                configStagesError_.clear();
-                try {
-                    configStageMotors_ = resolveStageMotors(*flown);
-                } catch (const InputError& e) {
-                    configStagesError_ = QString::fromStdString(e.what());
-                }
-            }
-            if (!configStagesError_.isEmpty())
-                throw InputError({"", 0, "motor"}, configStagesError_.toStdString());
-            for (const std::optional<Motor>& m : configStageMotors_)
+            const auto& stageMotors = configStageMotors_.get([&] { return resolveStageMotors(*flown); });
+            if (!configStageMotors_.error().isEmpty())
+                throw InputError({"", 0, "motor"}, configStageMotors_.error().toStdString());
+            for (const std::optional<Motor>& m : stageMotors)
                 upper.push_back(m ? &*m : nullptr);
         } else {
             for (size_t i = 0; i + 1 < rocket.childCount(); ++i)
@@ -203,19 +191,18 @@ void LiveAnalysis::recompute()
             a.motors.push_back(*aftShown);
         // The inner tubes' own motors (model/InnerParts.h), loaded in their tubes, as the flight
         // carries them; read once per design or configuration, by the flight's rules.
-        if (!tubeMotorsRead_) {
-            tubeMotorsRead_ = true;
-            tubeMotors_.clear();
-            tubeMotorsError_.clear();
-            try {
-                tubeMotors_ = resolveTubeMotors(flown ? *flown : doc_->design());
-            } catch (const InputError& e) {
-                tubeMotorsError_ = QString::fromStdString(e.what());
-            }
-        }
-        if (!tubeMotorsError_.isEmpty())
-            throw InputError({"", 0, "motor"}, tubeMotorsError_.toStdString());
-        a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0, &tubeMotors_);
+        const auto& tubeMotors = tubeMotors_.get([&] { return resolveTubeMotors(flown ? *flown : doc_->design()); });
+        if (!tubeMotors_.error().isEmpty())
+            throw InputError({"", 0, "motor"}, tubeMotors_.error().toStdString());
+        visitOwnParts(rocket, [&](const Component& c) {
+            if (c.type() != ComponentType::InnerTube)
+                return;
+            const std::vector<int> path = indexPathOf(c);
+            for (const DesignReferences::SetMotor& t : tubeMotors)
+                if (t.path == path)
+                    a.motors.push_back(shown(t.motor, mountInfo(c)));
+        });
+        a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0, &tubeMotors);
         if (!a.stacks.empty() && a.stacks.front().error.empty())
             a.stability = a.stacks.front().report;
         else

@@ -19,6 +19,7 @@
 // place; the simulation's motor in the aft-most stage that flies), by default the configuration
 // the shown simulation flies. The geometry (the profile) stays the edited rocket's.
 #include "DesignDocument.h"
+#include "ReadOnce.h"
 #include "aero/Stability.h"
 #include "model/Assembly.h"
 #include "sim/StackStability.h"
@@ -55,7 +56,9 @@ struct DesignAnalysis {
     MassProperties motorMass;  // at ignition, about the nose tip
     // Every stage's motor as the profile draws it, each in its stage's mount (motorForeX, as the
     // flight places it), positions in the shown configuration's rocket: the upper stages' own
-    // (StackStability's), fore to aft, then the aft-most stage's.
+    // (StackStability's), fore to aft, then the aft-most stage's, then the inner tubes' own
+    // motors in tree order (drawn in their tubes, as the tubes are, on the axis). A pod's or
+    // booster set's motor is not drawn.
     struct ShownMotor {
         QString name;
         double foreX_m = 0, length_m = 0, radius_m = 0;
@@ -95,23 +98,20 @@ private:
     // The aft-most mount's motor of the shown configuration (nullptr: none); `error` says why a
     // named motor could not be read.
     const Motor* configurationMotor(QString* error);
+    // Forgets the stage and tube motors read for the shown configuration.
+    void resetConfigurationMotors();
 
     DesignAnalysis analysis_;
     double lastMs_ = 0;
     int configuration_ = -1;
-    // The chosen configuration's motor, read once (cleared by every motor or list edit).
-    bool configMotorRead_ = false;
-    std::optional<Motor> configMotor_;
-    QString configMotorError_;
+    // The chosen configuration's motor, read once (reset by every motor or list edit).
+    ReadOnce<std::optional<Motor>> configMotor_;
     std::optional<std::string> named_;
-    // The upper stages' motors of the shown named configuration, read once (cleared as above and
-    // by every configuration edit).
-    bool configStagesRead_ = false;
-    std::vector<std::optional<Motor>> configStageMotors_;
-    QString configStagesError_;
-    bool tubeMotorsRead_ = false;  // tubeMotors_ as resolveTubeMotors gives them (sim/ResolvedDesign.h)
-    std::vector<DesignReferences::SetMotor> tubeMotors_;
-    QString tubeMotorsError_;
+    // The upper stages' motors of the shown named configuration and the inner tubes' own motors
+    // (sim/ResolvedDesign.h resolveTubeMotors), read once (reset as above and by every
+    // configuration edit).
+    ReadOnce<std::vector<std::optional<Motor>>> configStageMotors_;
+    ReadOnce<std::vector<DesignReferences::SetMotor>> tubeMotors_;
 };
 
 // The drawable inner parts of a rocket (absolute positions).

@@ -5,6 +5,7 @@
 // overrides, launch conditions and old-format automatic radii against hand calculations.
 #include "ComponentNamed.h"
 #include "NearCompare.h"
+#include "io/LoftFile.h"
 #include "model/Assembly.h"
 #include "model/BodyTube.h"
 #include "model/FinSet.h"
@@ -19,6 +20,9 @@
 #include "ork/OrkContainer.h"
 #include "model/TubeFinSet.h"
 #include "ork/OrkFile.h"
+#include "sim/FlightSetup.h"
+#include "sim/FlightSimulator.h"
+#include "sim/ResolvedDesign.h"
 
 #include <QDir>
 #include <QFile>
@@ -154,6 +158,7 @@ private slots:
     void storedAutomaticValueIsNotTheRadius();
     void ringCopiesTabsAndClusters();
     void upperStageClusterFires();
+    void upperStageSecondMountFliesItsOwnMotor();
     void unknownElementsWarn();
 };
 
@@ -535,6 +540,21 @@ void TestOrkImport::massOverrides()
         LOFT_COMPARE_REL(m.mass_kg, 1.5, 1e-9);
         LOFT_COMPARE_ABS(m.cg_m, 0.4, 1e-9);
     }
+    {
+        // An override beyond a part's mass range (the .loft field's 0..10000 kg; found by
+        // fuzzing): limited to the bound with a warning naming the part and field, so that the
+        // design saved as .loft reads back.
+        Warnings big;
+        const TempOrk t(design(parts, "", "1.10", "<overridemass>5283495</overridemass><overridesubcomponentsmass>false</overridesubcomponentsmass>"));
+        const OrkFlight f = readOrkFlight(t.path(), "", &big);
+        QCOMPARE(componentNamed(*f.design.rocket, "B")->massProperties().mass_kg, 1e4);
+        const bool named = std::any_of(big.begin(), big.end(), [&](const Warning& x) {
+            return x.where.file == t.path() && x.where.field == "B/mass" && x.message.find("limited to") != std::string::npos;
+        });
+        QVERIFY2(named, "no warning names B/mass");
+        const Design back = parseLoft(serializeLoft(f.design), "imported.loft");
+        QCOMPARE(componentNamed(*back.rocket, "B")->massProperties().mass_kg, 1e4);
+    }
 }
 
 void TestOrkImport::dragOverrides()
@@ -790,6 +810,51 @@ void TestOrkImport::upperStageClusterFires()
     LOFT_COMPARE_REL(std::hypot(mount.instances[0].y_m, mount.instances[0].z_m), r, 1e-12);
     LOFT_COMPARE_ABS(mount.instances[0].y_m + mount.instances[1].y_m, 0.0, 1e-15);
     QCOMPARE(findMotorMount(static_cast<const Stage&>(*one.design.rocket->children()[0])).instances.size(), size_t(0));
+}
+
+void TestOrkImport::upperStageSecondMountFliesItsOwnMotor()
+{
+    // 03.Three-stage.ork with a copy of the sustainer's motor tube ("Second tube", its J315R lit
+    // 1.5 s after the burnout of the stage below instead of at it): the sustainer keeps its own
+    // J315R in its mount, the copy holds its own (model/InnerParts.h InnerTube::motor), and the
+    // flight lights it 1.5 s after the sustainer's. Before, the second motor replaced the first.
+    const std::string path = (kOr + "/test-files/03.Three-stage.ork").toStdString();
+    std::string xml = readOrkContainer(path).xml;
+    const std::size_t begin = xml.find("<innertube>");
+    const std::size_t end = xml.find("</innertube>", begin) + std::string("</innertube>").size();
+    QVERIFY(begin != std::string::npos && end > begin);
+    std::string copy = xml.substr(begin, end - begin);
+    copy.replace(copy.find("<name>Body tube</name>"), 22, "<name>Second tube</name>");
+    const std::string zero = "<ignitiondelay>0.0</ignitiondelay>";
+    const std::size_t at = copy.find(zero, copy.find("<ignitionconfiguration"));
+    QVERIFY(at != std::string::npos);
+    copy.replace(at, zero.size(), "<ignitiondelay>1.5</ignitiondelay>");
+    xml.insert(end, copy);
+    const TempOrk t(xml);
+    Warnings w;
+    const OrkFlight f = readOrkFlight(t.path(), "1", &w);
+    const Stage& sustainer = static_cast<const Stage&>(*f.design.rocket->children()[0]);
+    QVERIFY(sustainer.motor);
+    QCOMPARE(sustainer.motor->designation, std::string("J315R"));
+    QCOMPARE(QString::fromStdString(findMotorMount(sustainer).tube->name()), QString("Body tube"));
+    const auto& second = static_cast<const InnerTube&>(*componentNamed(sustainer, "Second tube"));
+    QVERIFY(second.hasOwnMotor());
+    QCOMPARE(second.motor.motor->designation, std::string("J315R"));
+    QCOMPARE(second.motor.ignitionEvent, IgnitionEvent::LowerBurnout);
+    QCOMPARE(second.motor.ignitionDelay_s, 1.5);
+    QVERIFY(second.motor.plugged);  // <delay>none</delay>
+
+    const FlightResult r = simulateFlight(makeFlightSetup(resolveDesign(f.design)));
+    QVERIFY2(r.ok(), r.failureMessage.c_str());
+    double stageLit = -1, tubeLit = -1;
+    for (const FlightEvent& e : r.events) {
+        if (e.type == "ignition" && e.name == sustainer.name())
+            stageLit = e.time_s;
+        if (e.type == "ignition" && e.name == "Second tube")
+            tubeLit = e.time_s;
+    }
+    QVERIFY2(stageLit > 0, "the sustainer lights");
+    LOFT_COMPARE_ABS(tubeLit, stageLit + 1.5, 1e-6);
 }
 
 void TestOrkImport::unknownElementsWarn()

@@ -20,6 +20,7 @@
 #include "files/DesignFiles.h"
 #include "commands/SetPropertyCommand.h"
 #include "model/Assembly.h"
+#include "model/InnerParts.h"
 #include "motors/MotorAssignment.h"
 #include "motors/MotorBrowser.h"
 #include "sim/FlightSetup.h"
@@ -274,6 +275,27 @@ private slots:
         const FlightSetup s = makeFlightSetup(resolveDesign(doc.design()));
         QVERIFY(s.motors.size() >= 2);
         LOFT_COMPARE_REL(panel, s.massAt(0).mass_kg, 1e-9);
+
+        // The profile draws the tube's own motor inside that tube: one I211W (the cluster's
+        // tubes are drawn as one, on the axis), its aft end at the tube's aft end (no overhang in
+        // the file), and the K550W in the stage's mount.
+        const Component* tube = nullptr;
+        doc.rocket().visit([&](const Component& c) {
+            if (c.type() == ComponentType::InnerTube && static_cast<const InnerTube&>(c).hasOwnMotor())
+                tube = &c;
+        });
+        QVERIFY(tube);
+        int drawn = 0, k550 = 0;
+        for (const DesignAnalysis::ShownMotor& m : analysis.current().motors) {
+            k550 += m.name == "K550W";
+            if (m.name != "I211W")
+                continue;
+            ++drawn;
+            LOFT_COMPARE_ABS(m.foreX_m + m.length_m, tube->absoluteX() + tube->length() + tube->prop(InnerTube::MotorOverhang), 1e-9);
+            QVERIFY(m.foreX_m > tube->absoluteX() - 1e-9);
+        }
+        QCOMPARE(drawn, 1);
+        QCOMPARE(k550, 1);
     }
 
     void flightPageBannerNamesWhatIsNotSimulatedAsDesigned()
