@@ -34,7 +34,11 @@ std::vector<InternalPart> collectInternalParts(const Rocket& rocket)
         switch (c.type()) {
         case T::InnerTube: {
             const auto& t = static_cast<const InnerTube&>(c);
-            parts.push_back({&c, c.type(), x, t.length(), t.outerRadius(), t.innerRadius()});
+            const std::vector<LateralOffset> copies = t.clusterOffsets();
+            if (copies.empty())
+                parts.push_back({&c, c.type(), x, t.length(), t.outerRadius(), t.innerRadius()});
+            for (const LateralOffset& at : copies)
+                parts.push_back({&c, c.type(), x, t.length(), t.outerRadius(), t.innerRadius(), at.y_m});
             break;
         }
         case T::CenteringRing: {
@@ -155,11 +159,21 @@ void LiveAnalysis::recompute()
         const Motor* aftMotor = configurationMotor(&motorError);
         if (!motorError.isEmpty())
             throw InputError({"", 0, "motor"}, motorError.toStdString());
+        // A motor as drawn in its mount: one in each of a cluster's tubes.
         const auto shown = [](const Motor& m, const MotorMountInfo& mount) {
-            return DesignAnalysis::ShownMotor{QString::fromStdString(m.designation), motorForeX(mount, m), m.length_m,
-                                              0.5 * m.diameter_m};
+            const DesignAnalysis::ShownMotor one{QString::fromStdString(m.designation), motorForeX(mount, m),
+                                                 m.length_m, 0.5 * m.diameter_m};
+            std::vector<DesignAnalysis::ShownMotor> copies(std::max<size_t>(1, mount.instances.size()), one);
+            for (size_t i = 0; i < mount.instances.size(); ++i) {
+                copies[i].centreY_m = mount.instances[i].y_m;
+                copies[i].depthZ_m = mount.instances[i].z_m;
+            }
+            return copies;
         };
-        std::optional<DesignAnalysis::ShownMotor> aftShown;
+        const auto show = [&](const std::vector<DesignAnalysis::ShownMotor>& copies) {
+            a.motors.insert(a.motors.end(), copies.begin(), copies.end());
+        };
+        std::vector<DesignAnalysis::ShownMotor> aftShown;
         if (const Motor* m = aftMotor) {
             const MotorMountInfo mount = findDesignMotorMount(rocket);
             if (mount.found) {
@@ -186,9 +200,8 @@ void LiveAnalysis::recompute()
         for (size_t i = 0; i < upper.size() && i + 1 < rocket.childCount(); ++i)
             if (const Motor* m = upper[i])
                 if (const MotorMountInfo mount = findMotorMount(*rocket.child(i)); mount.found)
-                    a.motors.push_back(shown(*m, mount));
-        if (aftShown)
-            a.motors.push_back(*aftShown);
+                    show(shown(*m, mount));
+        show(aftShown);
         // The inner tubes' own motors (model/InnerParts.h), loaded in their tubes, as the flight
         // carries them; read once per design or configuration, by the flight's rules.
         const auto& tubeMotors = tubeMotors_.get([&] { return resolveTubeMotors(flown ? *flown : doc_->design()); });
@@ -200,7 +213,7 @@ void LiveAnalysis::recompute()
             const std::vector<int> path = indexPathOf(c);
             for (const DesignReferences::SetMotor& t : tubeMotors)
                 if (t.path == path)
-                    a.motors.push_back(shown(t.motor, mountInfo(c)));
+                    show(shown(t.motor, mountInfo(c)));
         });
         a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0, &tubeMotors);
         if (!a.stacks.empty() && a.stacks.front().error.empty())

@@ -39,6 +39,9 @@ struct InternalPart {
     ComponentType type;
     double x0_m, length_m;
     double outerRadius_m, innerRadius_m;  // inner 0 for solid parts
+    // Its centre across the axis in the side view (body y, model/ClusterPattern.h): 0 but for a
+    // cluster's tubes, one entry each.
+    double centreY_m = 0;
 };
 
 struct DesignAnalysis {
@@ -57,11 +60,13 @@ struct DesignAnalysis {
     // Every stage's motor as the profile draws it, each in its stage's mount (motorForeX, as the
     // flight places it), positions in the shown configuration's rocket: the upper stages' own
     // (StackStability's), fore to aft, then the aft-most stage's, then the inner tubes' own
-    // motors in tree order (drawn in their tubes, as the tubes are, on the axis). A pod's or
-    // booster set's motor is not drawn.
+    // motors in tree order; a cluster's motor once in each of its tubes (centreY_m, as
+    // InternalPart's; depthZ_m its body z, > 0 farther from the viewer, so the profile draws
+    // the far ones first). A pod's or booster set's motor is not drawn.
     struct ShownMotor {
         QString name;
         double foreX_m = 0, length_m = 0, radius_m = 0;
+        double centreY_m = 0, depthZ_m = 0;
     };
     std::vector<ShownMotor> motors;
     double mach = 0.3;

@@ -209,7 +209,8 @@ void drawInternals(QPainter& p, const Frame& f, const DesignAnalysis& a)
         else if (part.type == ComponentType::MassComponent)
             c = QColor(80, 80, 80);
         p.setPen(QPen(c, 1.1, Qt::DashLine));
-        const QRectF outer(f.at(part.x0_m, part.outerRadius_m), f.at(part.x0_m + part.length_m, -part.outerRadius_m));
+        const double y = part.centreY_m;
+        const QRectF outer(f.at(part.x0_m, y + part.outerRadius_m), f.at(part.x0_m + part.length_m, y - part.outerRadius_m));
         if (part.type == ComponentType::Parachute || part.type == ComponentType::Streamer) {
             p.drawRoundedRect(outer, outer.height() / 4, outer.height() / 4);
         } else {
@@ -220,8 +221,8 @@ void drawInternals(QPainter& p, const Frame& f, const DesignAnalysis& a)
             p.drawLine(outer.bottomLeft(), outer.topRight());
         }
         if (part.innerRadius_m > 0 && part.type == ComponentType::InnerTube) {
-            p.drawLine(f.at(part.x0_m, part.innerRadius_m), f.at(part.x0_m + part.length_m, part.innerRadius_m));
-            p.drawLine(f.at(part.x0_m, -part.innerRadius_m), f.at(part.x0_m + part.length_m, -part.innerRadius_m));
+            p.drawLine(f.at(part.x0_m, y + part.innerRadius_m), f.at(part.x0_m + part.length_m, y + part.innerRadius_m));
+            p.drawLine(f.at(part.x0_m, y - part.innerRadius_m), f.at(part.x0_m + part.length_m, y - part.innerRadius_m));
         }
     }
 }
@@ -232,7 +233,7 @@ void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis::ShownMotor& m,
     if (m.length_m <= 0)
         return;
     const double x = offset + m.foreX_m;
-    const QRectF r(f.at(x, m.radius_m), f.at(x + m.length_m, -m.radius_m));
+    const QRectF r(f.at(x, m.centreY_m + m.radius_m), f.at(x + m.length_m, m.centreY_m - m.radius_m));
     p.setPen(QPen(QColor(60, 60, 60), 1.0));
     p.setBrush(QColor(110, 110, 110, 170));
     p.drawRect(r);
@@ -394,8 +395,14 @@ void RocketProfileView::render(QPainter& p, const QRectF& area) const
     drawFins(p, f, g.fins, Pass::Front);
     drawPods(p, f, g, Pass::Front);
     const double offset = shownRocketOffset_m();
+    // Far to near (passOf: body z > 0 is turned away from the viewer), so a cluster's near
+    // motors cover the ones behind them.
+    std::vector<const DesignAnalysis::ShownMotor*> motors;
     for (const DesignAnalysis::ShownMotor& m : a.motors)
-        drawMotor(p, f, m, offset);
+        motors.push_back(&m);
+    std::stable_sort(motors.begin(), motors.end(), [](const auto* l, const auto* r) { return l->depthZ_m > r->depthZ_m; });
+    for (const DesignAnalysis::ShownMotor* m : motors)
+        drawMotor(p, f, *m, offset);
     drawSwitchedOffStages(p, lay, g);
     if (a.valid)
         drawMarkers(p, f, a, offset);
@@ -631,11 +638,17 @@ QRectF RocketProfileView::partRectIn(const ComponentPath& path, const Layout& la
         const double h = std::max(0.004, 0.12 * analysis_->current().geometry.referenceRadius_m);
         return box(x, x + std::max(len, 0.006), rb, rb + h);
     }
-    // Inner parts: as drawn (collectInternalParts).
+    // Inner parts: as drawn (collectInternalParts), a cluster's tubes together.
+    std::optional<std::pair<double, double>> across;
+    double x0 = 0, x1 = 0;
     for (const InternalPart& part : analysis_->current().internals)
-        if (part.component == comp)
-            return box(part.x0_m, part.x0_m + part.length_m, -part.outerRadius_m, part.outerRadius_m);
-    return {};
+        if (part.component == comp) {
+            const double lo = part.centreY_m - part.outerRadius_m, hi = part.centreY_m + part.outerRadius_m;
+            across = across ? std::make_pair(std::min(across->first, lo), std::max(across->second, hi)) : std::make_pair(lo, hi);
+            x0 = part.x0_m;
+            x1 = part.x0_m + part.length_m;
+        }
+    return across ? box(x0, x1, across->first, across->second) : QRectF();
 }
 
 std::optional<RocketProfileView::Layout> RocketProfileView::layout(const QRectF& area) const

@@ -276,26 +276,42 @@ private slots:
         QVERIFY(s.motors.size() >= 2);
         LOFT_COMPARE_REL(panel, s.massAt(0).mass_kg, 1e-9);
 
-        // The profile draws the tube's own motor inside that tube: one I211W (the cluster's
-        // tubes are drawn as one, on the axis), its aft end at the tube's aft end (no overhang in
-        // the file), and the K550W in the stage's mount.
-        const Component* tube = nullptr;
+        // The profile draws the tube's own motor inside that tube: one I211W in each of the
+        // cluster's three tubes, at the tube's place across the axis (a ring of three about the
+        // K550W: their offsets sum to zero), its aft end at the tube's aft end (no overhang in the
+        // file); and the K550W once, on the axis, in the stage's mount.
+        const InnerTube* tube = nullptr;
         doc.rocket().visit([&](const Component& c) {
             if (c.type() == ComponentType::InnerTube && static_cast<const InnerTube&>(c).hasOwnMotor())
-                tube = &c;
+                tube = static_cast<const InnerTube*>(&c);
         });
         QVERIFY(tube);
-        int drawn = 0, k550 = 0;
+        const std::vector<LateralOffset> copies = tube->clusterOffsets();
+        QCOMPARE(copies.size(), size_t(3));
+        std::vector<double> drawnY;
+        int k550 = 0;
         for (const DesignAnalysis::ShownMotor& m : analysis.current().motors) {
-            k550 += m.name == "K550W";
+            if (m.name == "K550W") {
+                ++k550;
+                QCOMPARE(m.centreY_m, 0.0);
+            }
             if (m.name != "I211W")
                 continue;
-            ++drawn;
+            drawnY.push_back(m.centreY_m);
             LOFT_COMPARE_ABS(m.foreX_m + m.length_m, tube->absoluteX() + tube->length() + tube->prop(InnerTube::MotorOverhang), 1e-9);
             QVERIFY(m.foreX_m > tube->absoluteX() - 1e-9);
         }
-        QCOMPARE(drawn, 1);
+        QCOMPARE(drawnY.size(), size_t(3));
         QCOMPARE(k550, 1);
+        LOFT_COMPARE_ABS(drawnY[0] + drawnY[1] + drawnY[2], 0.0, 1e-12);
+        for (size_t i = 0; i < 3; ++i)
+            LOFT_COMPARE_ABS(drawnY[i], copies[i].y_m, 1e-15);
+        // The tubes are drawn where their motors are: three entries, the same offsets.
+        std::vector<double> tubeY;
+        for (const InternalPart& p : analysis.current().internals)
+            if (p.component == tube)
+                tubeY.push_back(p.centreY_m);
+        QCOMPARE(tubeY, drawnY);
     }
 
     void flightPageBannerNamesWhatIsNotSimulatedAsDesigned()
