@@ -1,5 +1,6 @@
 #include "ConfigurationState.h"
 
+#include "model/InnerParts.h"
 #include "model/PodSet.h"
 
 namespace loft::ui {
@@ -12,6 +13,8 @@ std::map<std::string, loft::MountMotor>* configurationMotorsOf(Component* c)
         return &static_cast<Stage*>(c)->configurationMotors;
     if (isInstanceSet(c->type()))
         return &static_cast<PodSet*>(c)->configurationMotors;
+    if (c->type() == ComponentType::InnerTube)
+        return &static_cast<InnerTube*>(c)->configurationMotors;
     return nullptr;
 }
 

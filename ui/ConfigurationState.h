@@ -2,7 +2,7 @@
 // Every fact about a design's named motor configurations (model/MotorConfiguration.h) in one
 // value, so that one undo command (commands/SetConfigurationsCommand.h) can take any edit of them
 // back: the list (names and the stages each switches off), every mount's per-configuration
-// motors (stages and pod / booster sets, by path), every part's per-configuration separation and
+// motors (stages, pod / booster sets and inner tubes, by path), every part's per-configuration separation and
 // deployment, and the configuration each simulation flies.
 // An edit is made on a copy of the design with core's functions (renameConfiguration,
 // removeConfiguration, ...) and its state captured from that copy: core stays the one home of
@@ -20,7 +20,8 @@ namespace loft::ui {
 
 struct ConfigurationState {
     std::vector<MotorConfiguration> configurations;
-    // Each stage's and pod/booster set's Stage/PodSet::configurationMotors, by path.
+    // Each stage's, pod/booster set's and inner tube's Stage/PodSet/InnerTube::configurationMotors,
+    // by path.
     std::vector<std::pair<ComponentPath, std::map<std::string, loft::MountMotor>>> mounts;
     // Each stage's and booster set's separation rules and each recovery device's deployments
     // per configuration (configurationSeparations, configurationDeployments), by path.
@@ -36,7 +37,8 @@ struct ConfigurationState {
     void applyTo(Design& d) const;
 };
 
-// The per-configuration motors of a mount (a Stage or a pod/booster set); null for any other part.
+// The per-configuration motors of a mount (a Stage, a pod/booster set, or an inner tube: its own
+// motor beside its stage's, model/InnerParts.h); null for any other part.
 std::map<std::string, loft::MountMotor>* configurationMotorsOf(Component* c);
 const std::map<std::string, loft::MountMotor>* configurationMotorsOf(const Component* c);
 // The per-configuration separation rules of a Stage or booster set; null for any other part.

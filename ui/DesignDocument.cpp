@@ -229,6 +229,15 @@ void DesignDocument::setStageMotor(const ComponentPath& path, const std::string&
     resolveMotor();
 }
 
+void DesignDocument::setTubeMotor(const ComponentPath& path, const loft::MountMotor& motor)
+{
+    auto* tube = dynamic_cast<InnerTube*>(component(path));
+    if (!tube)
+        return;
+    Batch batch(this, ChangeMotor | ChangeMass);
+    tube->motor = motor;
+}
+
 const Motor* DesignDocument::stageMotor(size_t stageIndex) const
 {
     return stageIndex < stageMotors_.size() && stageMotors_[stageIndex] ? &*stageMotors_[stageIndex] : nullptr;

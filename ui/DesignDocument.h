@@ -79,6 +79,10 @@ public:
     // `stage` is no stage.
     void setStageMotor(const ComponentPath& stage, const std::string& ref, const MotorSettings& settings,
                        std::shared_ptr<const Motor> curve = nullptr);
+    // The motor of an inner tube's own (InnerTube::motor, beside its stage's mount: the contract in
+    // model/InnerParts.h), whole: reference, numbers, curve, ejection delay, plugging, ignition.
+    // Nothing when `tube` is no inner tube.
+    void setTubeMotor(const ComponentPath& tube, const loft::MountMotor& motor);
     void setWindLevels(const std::vector<LaunchConditions::WindLevel>& levels);
     // Replaces the simulations list and the active simulation, whose settings become the
     // design's (model/Simulations.h replaceSimulations).

@@ -3,6 +3,7 @@
 #include "editor/FinPointsEditor.h"
 #include "editor/LiftSlopeTableEditor.h"
 #include "editor/StageMotorEditor.h"
+#include "editor/TubeMotorEditor.h"
 #include "widgets/QuantityField.h"
 #include "widgets/UnitSystem.h"
 #include "commands/RenameComponentCommand.h"
@@ -10,6 +11,7 @@
 #include "commands/SetPropertyCommand.h"
 #include "model/Assembly.h"
 #include "model/FinSet.h"
+#include "model/InnerParts.h"
 #include "model/Materials.h"
 #include "model/RecoveryDevice.h"
 
@@ -116,7 +118,8 @@ void PropertyEditor::setTarget(const PropertyTarget& target)
     const bool sameForm = target_ && target_->kind == target.kind && builtFor_ == &s->specs()
                           && (!finPoints_ || target_->path == target.path)
                           && (!liftSlopes_ || target_->path == target.path)
-                          && (!stageMotor_ || target_->path == target.path);
+                          && (!stageMotor_ || target_->path == target.path)
+                          && (!tubeMotor_ || target_->path == target.path);
     target_ = target;
     if (sameForm)
         refreshValues();
@@ -153,6 +156,7 @@ void PropertyEditor::rebuild()
     finPoints_ = nullptr;
     liftSlopes_ = nullptr;
     stageMotor_ = nullptr;
+    tubeMotor_ = nullptr;
     builtFor_ = nullptr;
     auto* old = body_;
     body_ = new QWidget(this);
@@ -212,6 +216,11 @@ void PropertyEditor::rebuild()
         && dynamic_cast<const Stage*>(doc_->component(target_->path))) {
         stageMotor_ = new StageMotorEditor(doc_, target_->path, body_);
         grid_->addWidget(stageMotor_, gridRow++, 0, 1, 4);
+    }
+    if (target_->kind == PropertyTarget::ComponentProps && keys_.empty()
+        && dynamic_cast<const InnerTube*>(doc_->component(target_->path))) {
+        tubeMotor_ = new TubeMotorEditor(doc_, target_->path, body_);
+        grid_->addWidget(tubeMotor_, gridRow++, 0, 1, 4);
     }
     refreshValues();
 }

@@ -12,7 +12,8 @@
 // For a component target the form starts with its name; a fin set's form ends with its
 // lift-curve slope table against Mach (LiftSlopeTableEditor; while it has rows the lift_slope
 // field is greyed) and a free-form fin set's with its outline points (FinPointsEditor); a stage's
-// with its motor (StageMotorEditor; the fields its place in the rocket leaves unused are greyed).
+// with its motor (StageMotorEditor; the fields its place in the rocket leaves unused are greyed);
+// an inner tube's with the motor it holds of its own, beside its stage's (TubeMotorEditor).
 // Every edit pushes a SetPropertyCommand / RenameComponentCommand; the form never writes the
 // design. It follows the document: undo, redo and edits elsewhere refresh the shown values.
 #include "DesignDocument.h"
@@ -34,6 +35,7 @@ namespace loft::ui {
 class FinPointsEditor;
 class LiftSlopeTableEditor;
 class StageMotorEditor;
+class TubeMotorEditor;
 class QuantityField;
 
 // A choice's file name as a form shows it: "power_series" -> "Power series".
@@ -66,6 +68,8 @@ public:
     LiftSlopeTableEditor* liftSlopeTableEditor() const { return liftSlopes_; }
     // A stage's motor and role below its fields; nullptr for other targets.
     StageMotorEditor* stageMotorEditor() const { return stageMotor_; }
+    // An inner tube's own motor (beside its stage's) below its fields; nullptr for other targets.
+    TubeMotorEditor* tubeMotorEditor() const { return tubeMotor_; }
 
 private:
     struct Row {
@@ -104,6 +108,7 @@ private:
     FinPointsEditor* finPoints_ = nullptr;
     LiftSlopeTableEditor* liftSlopes_ = nullptr;
     StageMotorEditor* stageMotor_ = nullptr;
+    TubeMotorEditor* tubeMotor_ = nullptr;
     std::vector<MaterialRow> materials_;
     std::vector<Row> rows_;
 };

@@ -6,6 +6,7 @@
 #include "model/Assembly.h"
 #include "model/BodyTube.h"
 #include "model/InnerParts.h"
+#include "motors/TubeMotors.h"
 
 #include <QComboBox>
 
@@ -19,13 +20,6 @@ bool isTube(const Component& c)
 // BodyTube and InnerTube share the tube property layout (tubeSpecs), so one index serves both.
 static_assert(static_cast<int>(BodyTube::MotorMount) == static_cast<int>(InnerTube::MotorMount));
 
-const Stage* stageOf(const Component* c)
-{
-    for (; c; c = c->parent())
-        if (c->type() == ComponentType::Stage)
-            return static_cast<const Stage*>(c);
-    return nullptr;
-}
 } // namespace
 
 std::vector<const Component*> motorMountCandidates(const Rocket& rocket)

@@ -4,6 +4,7 @@
 #include "motors/MotorFilterProxy.h"
 #include "motors/MotorPreview.h"
 #include "motors/MotorTableModel.h"
+#include "motors/TubeMotors.h"
 
 #include "commands/SetPropertyCommand.h"
 #include "model/Assembly.h"
@@ -31,6 +32,14 @@ namespace loft::ui {
 namespace {
 // Item data of the delay choices that are not a delay.
 constexpr double kKeepDelay = -1, kPlugged = -2;
+
+// The inner tube at `mount` when it can hold a motor of its own beside its stage's
+// (TubeMotors.h); null for any other mount.
+const InnerTube* ownMotorTube(const DesignDocument& doc, const ComponentPath& mount)
+{
+    const auto* t = dynamic_cast<const InnerTube*>(doc.component(mount));
+    return t && whyNoOwnMotor(*t).isEmpty() ? t : nullptr;
+}
 } // namespace
 
 MotorBrowser::MotorBrowser(DesignDocument* doc, const MotorLibrary* library, QWidget* parent,
@@ -224,9 +233,11 @@ void MotorBrowser::showSelected()
     // The delays this motor is sold with, and "plugged" (no ejection charge, OpenRocket's "P");
     // the design's delay is kept when the motor lists none. Item data: the delay in s,
     // kKeepDelay or kPlugged.
+    // Choosing a tube's own motor keeps that motor's delay; any other choice the stage's.
     const MountMotor now = mountMotorOf(*doc_, selectedMount(mount_));
-    const double current = now.delay_s;
-    const bool plugged = now.plugged;
+    const InnerTube* own = chooseOnly_ ? ownMotorTube(*doc_, selectedMount(mount_)) : nullptr;
+    const double current = own ? own->motor.ejectionDelay_s : now.delay_s;
+    const bool plugged = own ? own->motor.plugged : now.plugged;
     delay_->clear();
     delay_->addItem(plugged ? tr("Keep plugged") : tr("Keep %1 s").arg(current), kKeepDelay);
     if (m)
@@ -251,6 +262,14 @@ void MotorBrowser::setChooseOnly()
 {
     chooseOnly_ = true;
     mount_->setEnabled(false);
+    // A tube beside its stage's mount holds a motor of its own, not the stage's one preselected
+    // above: the list starts filtered to the tube's bore, nothing selected.
+    if (ownMotorTube(*doc_, selectedMount(mount_))) {
+        fitsMount_->setChecked(true);
+        table_->setCurrentIndex(QModelIndex());
+        table_->clearSelection();
+        showSelected();
+    }
 }
 
 void MotorBrowser::accept()

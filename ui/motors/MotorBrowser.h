@@ -54,7 +54,9 @@ public:
     const Motor* selectedMotor() const;
 
     // Choosing only (the motor configurations editor, MotorConfigurationsDialog): "Use motor"
-    // closes the dialog with the choice in chosen() and assigns nothing; the mount is fixed.
+    // closes the dialog with the choice in chosen() and assigns nothing; the mount is fixed. For
+    // an inner tube's own motor (beside its stage's, motors/TubeMotors.h) the list is filtered to
+    // the tube's bore and the delay kept is that motor's.
     struct Choice {
         std::string motorRef;
         std::optional<double> delay_s;  // unset: keep the delay

@@ -8,6 +8,7 @@
 #include "model/RecoveryDevice.h"
 #include "motor/Motor.h"
 #include "motors/MotorBrowser.h"
+#include "motors/TubeMotors.h"
 #include "widgets/QuantityField.h"
 #include "widgets/UnitSystem.h"
 
@@ -16,7 +17,6 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
-#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -41,17 +41,9 @@ loft::MountMotor ownMotor(const Component& c)
         return carriedMotor(static_cast<const Stage&>(c), std::string());
     if (isInstanceSet(c.type()))
         return carriedMotor(static_cast<const PodSet&>(c), std::string());
+    if (c.type() == ComponentType::InnerTube)
+        return carriedMotor(static_cast<const InnerTube&>(c), std::string());
     return {};
-}
-
-QString motorText(const loft::MountMotor& m)
-{
-    if (m.motor && m.motorRef.empty())
-        return QString::fromStdString(m.motor->designation);
-    if (m.motorRef.empty())
-        return QObject::tr("empty");
-    const QString ref = QString::fromStdString(m.motorRef);
-    return ref.contains('/') ? QFileInfo(ref).fileName() : ref;
 }
 
 // A new motor in an entry: the design's numbers described the previous one, and a reference
@@ -303,11 +295,20 @@ void MotorConfigurationsDialog::refresh()
         if (!selectConfiguration(selected) && list_->count() > 0)
             list_->setCurrentRow(0);
     }
-    // The rows: every stage, every pod or booster set that holds a mount and every recovery
-    // device, in tree order.
+    // The rows: every stage, every pod or booster set that holds a mount, every inner tube that
+    // may hold a motor of its own (TubeMotors.h) and every recovery device, in tree order.
     rows_.clear();
     d.rocket->visit([&](const Component& c) {
         const bool stage = c.type() == ComponentType::Stage;
+        if (c.type() == ComponentType::InnerTube) {
+            if (!offersOwnMotor(static_cast<const InnerTube&>(c)))
+                return;
+            Row r;
+            r.path = r.mount = pathOf(c);
+            r.tube = r.hasMount = true;
+            rows_.push_back(r);
+            return;
+        }
         if (dynamic_cast<const RecoveryDevice*>(&c)) {
             Row r;
             r.path = pathOf(c);
@@ -420,9 +421,10 @@ void MotorConfigurationsDialog::fillRow(int r)
     };
     const Component* mount = row.hasMount ? doc_->component(row.mount) : nullptr;
     const QString partName = QString::fromStdString(part->name());
-    setText(MountCol, row.recovery ? partName
-                      : mount      ? tr("%1 \u2014 %2").arg(partName, QString::fromStdString(mount->name()))
-                                   : tr("%1 (no motor mount)").arg(partName));
+    setText(MountCol, row.recovery || row.tube ? partName
+                      : mount               ? tr("%1 \u2014 %2").arg(partName, QString::fromStdString(mount->name()))
+                                            : tr("%1 (no motor mount)").arg(partName),
+            row.tube ? tr("An inner tube beside its stage's mount, with a motor of its own") : QString());
     // Indented once per stage or set holding it: a set under its stage, a device under its set.
     int depth = 0;
     for (const Component* p = part->parent(); p && p->type() != ComponentType::Rocket; p = p->parent())
@@ -454,7 +456,7 @@ void MotorConfigurationsDialog::fillRow(int r)
     const bool editable = rowEditable(r);
     if (row.stage && row.path.front() == aftFlyingStage()) {
         const QString motor = doc_->motor()                     ? QString::fromStdString(doc_->motor()->designation)
-                              : d.motor || !d.motorRef.empty() ? motorText({d.motorRef, {}, d.motor})
+                              : d.motor || !d.motorRef.empty() ? mountMotorText({d.motorRef, {}, d.motor})
                                                                : tr("none");
         setText(MotorCol, tr("the simulation's motor: %1").arg(motor),
                 tr("The aft-most stage that flies burns the simulation's motor (Motor menu, Simulations tab)"));
@@ -477,14 +479,14 @@ void MotorConfigurationsDialog::fillRow(int r)
         const QString why = !stageFlies   ? tr("Does not fly in this configuration")
                             : !row.hasMount ? tr("No tube in this stage holds a motor")
                                             : QString();
-        setText(MotorCol, !stageFlies ? tr("does not fly") : !row.hasMount ? QStringLiteral("\u2014") : motorText(shown),
+        setText(MotorCol, !stageFlies ? tr("does not fly") : !row.hasMount ? QStringLiteral("\u2014") : mountMotorText(shown),
                 why);
         for (int col : {DelayCol, PluggedCol, IgnitionCol, IgnitionDelayCol})
             setText(col, QStringLiteral("\u2014"), why);
         return;
     }
 
-    auto* motor = new QPushButton(own ? motorText(shown) : tr("as built: %1").arg(motorText(shown)));
+    auto* motor = new QPushButton(own ? mountMotorText(shown) : tr("as built: %1").arg(mountMotorText(shown)));
     motor->setObjectName(QStringLiteral("motorButton"));
     motor->setToolTip(tr("This mount's motor in this configuration: one from the library (filtered to "
                          "the mount's bore), none, or the mount's own (as built)"));
@@ -496,10 +498,13 @@ void MotorConfigurationsDialog::fillRow(int r)
     table_->setItem(r, MotorCol, new QTableWidgetItem);
     table_->setCellWidget(r, MotorCol, motor);
 
-    const bool hasDelay = row.stage || row.booster;  // a pod set's motor has no ejection charge here
+    // A pod set's motor has no ejection charge here. A tube's own motor takes its numbers' ranges
+    // from its stage's fields of the same names (docs/design-format.md).
+    const bool hasDelay = row.stage || row.booster || row.tube;
+    const Component& numbers = row.tube ? *stage : *part;
     if (hasDelay) {
         // The range of the part's own motor_delay.
-        const PropertySpec& spec = part->props().specs()[row.stage ? int(Stage::MotorDelayP) : int(BoosterSet::MotorDelayP)];
+        const PropertySpec& spec = numbers.props().specs()[row.booster ? int(BoosterSet::MotorDelayP) : int(Stage::MotorDelayP)];
         auto* delay = new QDoubleSpinBox;
         delay->setRange(spec.min, spec.max);
         delay->setDecimals(1);
@@ -522,9 +527,9 @@ void MotorConfigurationsDialog::fillRow(int r)
         setText(DelayCol, QStringLiteral("\u2014"));
         setText(PluggedCol, QStringLiteral("\u2014"));
     }
-    if (row.stage) {
+    if (row.stage || row.tube) {
         auto* event = new QComboBox;
-        const auto& specs = part->props().specs();
+        const auto& specs = numbers.props().specs();
         for (const std::string& choice : specs[Stage::IgnitionEventP].choices)
             event->addItem(prettyChoice(choice));
         event->setCurrentIndex(static_cast<int>(shown.ignitionEvent));
@@ -804,7 +809,7 @@ bool MotorConfigurationsDialog::setPlugged(int row, bool plugged)
 bool MotorConfigurationsDialog::setIgnition(int row, int ignitionEvent, double delay_s)
 {
     const Component* part = doc_->component(rowPath(row));
-    if (!part || part->type() != ComponentType::Stage || ignitionEvent < 0
+    if (!part || (part->type() != ComponentType::Stage && !rows_[static_cast<size_t>(row)].tube) || ignitionEvent < 0
         || ignitionEvent > static_cast<int>(IgnitionEvent::Never))
         return false;
     return changeEntry(row, tr("Ignition of %1 in %2"), [&](loft::MountMotor& m) {

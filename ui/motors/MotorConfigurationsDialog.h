@@ -3,10 +3,13 @@
 // configurations (model/MotorConfiguration.h, OpenRocket's flight configurations). On the left
 // the list (add, rename, duplicate, remove; names unique and not empty); on the right, for the
 // selected configuration, one row per mount: every stage (with "Flies": whether the stage flies
-// in it) and every pod and booster set that holds a motor mount. A mount's motor in the
-// configuration is chosen from the motor library filtered to its bore (MotorBrowser), made
+// in it), every pod and booster set that holds a motor mount, and, under its stage, every inner
+// tube that may hold a motor of its own beside the stage's (motors/TubeMotors.h: flagged as a
+// motor mount or holding one; its entries InnerTube::configurationMotors, "as built" its
+// InnerTube::motor). A mount's motor in the configuration is chosen from the motor library filtered to its bore (MotorBrowser), made
 // empty, or left "as built" (no entry: the mount's own motor); its ejection delay, plugging and,
-// for a stage, ignition event and delay follow; last, how each stage below the uppermost and each
+// for a stage and a tube's own motor, ignition event and delay follow (a tube's whose stage does
+// not fly is not editable, as that stage's); last, how each stage below the uppermost and each
 // booster set separates in it (Stage / BoosterSet::configurationSeparations: event and delay) and,
 // in a row of its own under its stage or set, how each recovery device deploys in it
 // (RecoveryDevice::configurationDeployments: event, delay and altitude, in the same columns);
@@ -57,8 +60,8 @@ public:
     bool selectConfiguration(const QString& name);
     QString selectedConfiguration() const;
 
-    // The rows of the table (in tree order: each stage, then the sets and recovery devices inside
-    // it), and the part each row is for.
+    // The rows of the table (in tree order: each stage, then the sets, inner tubes with their own
+    // motor and recovery devices inside it), and the part each row is for (a tube's row: the tube).
     int rowCount() const { return static_cast<int>(rows_.size()); }
     ComponentPath rowPath(int row) const;
     int rowOf(const ComponentPath& part) const;
@@ -84,6 +87,7 @@ private:
         bool stage = false;
         bool booster = false;
         bool recovery = false;  // a parachute or streamer: its deployment only
+        bool tube = false;      // an inner tube's own motor (InnerTube::motor, beside its stage's)
         bool hasMount = false;
         ComponentPath mount;  // the tube the motor goes in
     };
