@@ -421,10 +421,13 @@ void MotorConfigurationsDialog::fillRow(int r)
     };
     const Component* mount = row.hasMount ? doc_->component(row.mount) : nullptr;
     const QString partName = QString::fromStdString(part->name());
-    setText(MountCol, row.recovery || row.tube ? partName
-                      : mount               ? tr("%1 \u2014 %2").arg(partName, QString::fromStdString(mount->name()))
-                                            : tr("%1 (no motor mount)").arg(partName),
-            row.tube ? tr("An inner tube beside its stage's mount, with a motor of its own") : QString());
+    const auto* tube = row.tube ? static_cast<const InnerTube*>(part) : nullptr;
+    const size_t copies = tube ? tube->clusterOffsets().size() : 1;
+    setText(MountCol, copies > 1 ? tr("%1 (cluster of %2: one motor per tube)").arg(partName).arg(copies)
+                      : row.recovery || row.tube ? partName
+                      : mount ? tr("%1 \u2014 %2").arg(partName, QString::fromStdString(mount->name()))
+                              : tr("%1 (no motor mount)").arg(partName),
+            tube ? tr("An inner tube beside its stage's mount, with a motor of its own") : QString());
     // Indented once per stage or set holding it: a set under its stage, a device under its set.
     int depth = 0;
     for (const Component* p = part->parent(); p && p->type() != ComponentType::Rocket; p = p->parent())
@@ -489,7 +492,8 @@ void MotorConfigurationsDialog::fillRow(int r)
     auto* motor = new QPushButton(own ? mountMotorText(shown) : tr("as built: %1").arg(mountMotorText(shown)));
     motor->setObjectName(QStringLiteral("motorButton"));
     motor->setToolTip(tr("This mount's motor in this configuration: one from the library (filtered to "
-                         "the mount's bore), none, or the mount's own (as built)"));
+                         "the mount's bore), none, or the mount's own (as built)")
+                      + (shown.motorRef.empty() ? QString() : QStringLiteral("\n") + QString::fromStdString(shown.motorRef)));
     auto* menu = new QMenu(motor);
     menu->addAction(tr("Choose from the library\u2026"), this, [this, r] { chooseMotor(r); });
     menu->addAction(tr("Empty (no motor)"), this, [this, r] { setMotor(r, std::string()); });

@@ -49,7 +49,10 @@ QString mountMotorText(const loft::MountMotor& m)
     if (m.motorRef.empty())
         return QObject::tr("empty");
     const QString ref = QString::fromStdString(m.motorRef);
-    return ref.contains('/') ? QFileInfo(ref).fileName() : ref;
+    if (ref.contains('/'))
+        return QFileInfo(ref).fileName();
+    // A library id narrowed to one curve ("id@source digest", MotorLibrary::referenceFor): the id.
+    return ref.section('@', 0, 0);
 }
 
 QString ignitionText(const loft::MountMotor& m, bool aftMostStage)

@@ -23,7 +23,8 @@ QString whyNoOwnMotor(const InnerTube& tube);
 bool offersOwnMotor(const InnerTube& tube);
 
 // A mount's motor as a row or label names it: the curve's designation for an exact curve without
-// reference (an .ork's), the library id, or a motor file's name; "empty" for none.
+// reference (an .ork's), the library id (without the "@source" that picks one of its curves),
+// or a motor file's name; "empty" for none.
 QString mountMotorText(const loft::MountMotor& m);
 
 // When `m` lights in a stage, by its ignition rule (IgnitionEvent: Automatic is launch in the
