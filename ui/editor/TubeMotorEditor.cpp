@@ -148,15 +148,7 @@ bool TubeMotorEditor::assign(const MotorBrowser::Choice& choice)
     if (choice.motorRef.empty())
         return false;
     return change(tr("Motor %1 in %2").arg(QString::fromStdString(choice.motorRef)),
-                  [&](loft::MountMotor& m) {
-                      m.motorRef = choice.motorRef;
-                      m.motorSettings = MotorSettings{};  // they described the previous motor
-                      m.motor.reset();
-                      if (choice.delay_s)
-                          m.ejectionDelay_s = *choice.delay_s;
-                      if (choice.plugged)
-                          m.plugged = *choice.plugged;
-                  },
+                  [&](loft::MountMotor& m) { m = withChosenMotor(m, choice.motorRef, choice.delay_s, choice.plugged); },
                   false);
 }
 

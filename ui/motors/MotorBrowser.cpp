@@ -7,6 +7,7 @@
 #include "motors/TubeMotors.h"
 
 #include "commands/SetPropertyCommand.h"
+#include "commands/SetTubeMotorCommand.h"
 #include "model/Assembly.h"
 
 #include <QCheckBox>
@@ -235,7 +236,7 @@ void MotorBrowser::showSelected()
     // kKeepDelay or kPlugged.
     // Choosing a tube's own motor keeps that motor's delay; any other choice the stage's.
     const MountMotor now = mountMotorOf(*doc_, selectedMount(mount_));
-    const InnerTube* own = chooseOnly_ ? ownMotorTube(*doc_, selectedMount(mount_)) : nullptr;
+    const InnerTube* own = ownMotorTubeChosen();
     const double current = own ? own->motor.ejectionDelay_s : now.delay_s;
     const bool plugged = own ? own->motor.plugged : now.plugged;
     delay_->clear();
@@ -291,10 +292,20 @@ void MotorBrowser::accept()
     const std::string ref = library_ == &MotorLibrary::bundled() ? library_->referenceOf(*m) : m->id();
     if (chooseOnly_)
         chosen_ = Choice{ref, delay_s, plugged};
+    else if (const InnerTube* own = ownMotorTubeChosen())
+        doc_->undoStack()->push(new SetTubeMotorCommand(
+            doc_, selectedMount(mount_), withChosenMotor(own->motor, ref, delay_s, plugged),
+            tr("Motor %1 in %2").arg(QString::fromStdString(m->designation), QString::fromStdString(own->name()))));
     else
         assignMotor(doc_, ref, selectedMount(mount_), QString::fromStdString(m->designation), nullptr, delay_s,
                     plugged);
     QDialog::accept();
+}
+
+const InnerTube* MotorBrowser::ownMotorTubeChosen() const
+{
+    const InnerTube* own = ownMotorTube(*doc_, selectedMount(mount_));
+    return own && (chooseOnly_ || own->hasOwnMotor()) ? own : nullptr;
 }
 
 } // namespace loft::ui

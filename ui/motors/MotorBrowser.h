@@ -7,7 +7,9 @@
 // every diameter); the design's current motor is preselected; a motor wider or longer than the
 // mount is flagged under the preview; the Source column tells two curves of one motor apart.
 // Every stage's mount is listed: the motor goes to the chosen mount's stage (MotorAssignment.h),
-// and the delays offered start from that mount's motor.
+// and the delays offered start from that mount's motor; an inner tube that holds a motor of its
+// own beside its stage's (motors/TubeMotors.h) gets the chosen one in its place instead (one
+// SetTubeMotorCommand; the tube does not become the stage's mount).
 #include "DesignDocument.h"
 #include "motor/MotorLibrary.h"
 
@@ -22,6 +24,10 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QTableView;
+
+namespace loft {
+class InnerTube;
+}
 
 namespace loft::ui {
 
@@ -68,6 +74,10 @@ public:
     void accept() override;
 
 private:
+    // The chosen mount when the motor goes to an inner tube's own motor (motors/TubeMotors.h):
+    // choosing only for such a tube, or using a motor on a tube that already holds its own (it
+    // is replaced there; the tube does not become its stage's mount). Null otherwise.
+    const InnerTube* ownMotorTubeChosen() const;
     void showSelected();
     void applyMountFilter();
 

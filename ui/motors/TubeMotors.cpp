@@ -85,4 +85,17 @@ bool inAftMostStage(const Component& c)
     return stage && stage->parent() && stage->indexInParent() + 1 == static_cast<int>(stage->parent()->childCount());
 }
 
+loft::MountMotor withChosenMotor(loft::MountMotor now, const std::string& motorRef, std::optional<double> delay_s,
+                                 std::optional<bool> plugged)
+{
+    now.motorRef = motorRef;
+    now.motorSettings = MotorSettings{};
+    now.motor.reset();
+    if (delay_s)
+        now.ejectionDelay_s = *delay_s;
+    if (plugged)
+        now.plugged = *plugged;
+    return now;
+}
+
 } // namespace loft::ui

@@ -11,6 +11,9 @@
 
 #include <QString>
 
+#include <optional>
+#include <string>
+
 namespace loft::ui {
 
 // Why `tube` cannot hold a motor of its own: it is its stage's motor mount (it burns the stage's
@@ -31,6 +34,13 @@ QString mountMotorText(const loft::MountMotor& m);
 // aft-most stage, the ejection of the stage below above it): "ignites at launch", "ignites 2 s
 // after launch", "ignites 1 s after the burnout of the stage below", "never ignites".
 QString ignitionText(const loft::MountMotor& m, bool aftMostStage);
+
+// The tube's motor `now` with another one chosen from the library: its reference, no numbers
+// (they described the previous motor) and no exact curve; the choice's ejection delay and
+// plugging where it gives them; the ignition rule kept. One home for the part editor's Choose
+// (editor/TubeMotorEditor.h) and the motor browser used on such a tube (motors/MotorBrowser.h).
+loft::MountMotor withChosenMotor(loft::MountMotor now, const std::string& motorRef, std::optional<double> delay_s,
+                                 std::optional<bool> plugged);
 
 // The stage holding `c` (itself for a stage); null for the rocket, null `c` or a detached part.
 const Stage* stageOf(const Component* c);

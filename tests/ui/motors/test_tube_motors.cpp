@@ -381,6 +381,44 @@ private slots:
         form.setTarget(PropertyTarget::component(pathOf(*test::componentNamed(doc.rocket(), "54mm center"))));
         QVERIFY(form.tubeMotorEditor()->motorLabel()->text().contains("burns the stage's motor"));
     }
+
+    void libraryBrowserReplacesATubesOwnMotor()
+    {
+        // Motor -> Choose from library with Airstart timing's "38mm airstart" (three I211W of
+        // its own) chosen as the mount: the chosen motor replaces the tube's I211W, one undo step;
+        // the stage's mount stays "54mm center" with its K550W (before, the tube became the
+        // stage's mount, and the flight refused a motor of its own in the stage's mount).
+        DesignDocument doc;
+        doc.open(QString::fromUtf8(kAirstart));
+        const ComponentPath tubePath = pathOf(*test::componentNamed(doc.rocket(), "38mm airstart"));
+        const loft::MountMotor before = tubeNamed(doc, "38mm airstart").motor;
+        QVERIFY(!before.empty());
+        const int steps = doc.undoStack()->count();
+        MotorBrowser b(&doc, nullptr, nullptr, tubePath);
+        QCOMPARE(selectedMount(b.mountChoice()), tubePath);
+        b.searchField()->setText("H220T");
+        QVERIFY(b.visibleCount() > 0);
+        b.selectRow(0);
+        QVERIFY(b.selectedMotor());
+        QCOMPARE(b.selectedMotor()->designation, std::string("H220T"));
+        b.accept();
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        const InnerTube& tube = tubeNamed(doc, "38mm airstart");
+        QVERIFY2(tube.motor.motorRef.find("H220T") != std::string::npos, tube.motor.motorRef.c_str());
+        QCOMPARE(tube.motor.ignitionEvent, before.ignitionEvent);
+        QCOMPARE(tube.motor.ignitionDelay_s, before.ignitionDelay_s);
+        QCOMPARE(QString::fromStdString(findDesignMotorMount(doc.rocket()).tube->name()), QString("54mm center"));
+        QVERIFY(!tube.isMotorMount() || findDesignMotorMount(doc.rocket()).tube != &tube);
+        // As built (the named configurations keep their own entries, the I211W), the H220T
+        // flies beside the K550W.
+        const FlightSetup s = setupOf(doc.design(), "");
+        bool h220t = false;
+        for (const auto& m : s.motors)
+            h220t = h220t || m.motor.designation == "H220T";
+        QVERIFY(h220t);
+        doc.undoStack()->undo();
+        QCOMPARE(tubeNamed(doc, "38mm airstart").motor.motorRef, before.motorRef);
+    }
 };
 
 QTEST_MAIN(TestTubeMotors)
