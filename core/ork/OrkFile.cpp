@@ -460,7 +460,7 @@ OrkFlight buildOrkFlight(const std::string& path, const OrkFlightRequest& reques
         }
     }
     assembleMotors(ctx, rocket, f);
-    limitToFieldRanges(ctx, *f.design.rocket);
+    limitToFieldRanges(ctx, *f.design.rocket, rocket.sourceLines);
     if (!f.motor && !config.id.empty()) {
         bool stageMotor = false;  // an upper stage's own motor, lit at launch or later
         for (const auto& c : f.design.rocket->children())

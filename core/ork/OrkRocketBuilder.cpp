@@ -194,6 +194,7 @@ void OrkRocketBuilder::readOverrides(Component& c, const pugi::xml_node& e)
 
 void OrkRocketBuilder::readCommon(Component& c, const pugi::xml_node& e, bool positioned)
 {
+    out_.sourceLines[&c] = ctx_.lineOf(e);
     const std::string name = e.child_value("name");
     if (!name.empty())
         c.setName(name);
@@ -488,6 +489,8 @@ Component* OrkRocketBuilder::addTo(Component& parent, std::unique_ptr<Component>
             ringInnerAuto_.insert(copy.get());
         if (overrides_.count(c.get()))
             overrides_[copy.get()] = overrides_[c.get()];
+        if (out_.sourceLines.count(c.get()))
+            out_.sourceLines[copy.get()] = out_.sourceLines[c.get()];
         repeats.push_back(std::move(copy));
     }
     if (!repeats.empty()) {

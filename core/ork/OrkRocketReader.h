@@ -45,6 +45,9 @@ struct OrkRocket {
     // Each booster set's OpenRocket stage number, by the set built for it (valid while `rocket`
     // holds it; OrkFlight::boosterSetNumbers lists them in tree order).
     std::map<const Component*, int> boosterSetNumbers;
+    // The line of each part's element in the file (valid while `rocket` holds the part); parts
+    // the import adds (fin tabs, unfired motors, stand-ins) have none.
+    std::map<const Component*, int> sourceLines;
 };
 
 // Adds the launch mass of `count` motors `m` that Loft does not fire (an upper stage's, a pod's,
@@ -54,7 +57,8 @@ void addUnfiredMotorMass(Component& mount, const Motor& m, int count);
 
 // Brings every field of the tree into its range (PropertySpec) with a warning each, so that the
 // imported design saved as .loft reads back. Run after the last mass pass (addUnfiredMotorMass).
-void limitToFieldRanges(const OrkXmlContext& ctx, Component& root);
+// A warning names the part's line (`sourceLines`, else its nearest ancestor's).
+void limitToFieldRanges(const OrkXmlContext& ctx, Component& root, const std::map<const Component*, int>& sourceLines);
 
 // Automatic radii are resolved from the neighbouring parts, whatever the format stored after
 // "auto" (see OrkRocketBuilder::resolveBodyRadii).

@@ -276,6 +276,7 @@ void OrkRocketBuilder::forget(const Component& root)
                 m.standIn = true;
             }
         overrides_.erase(&c);
+        out_.sourceLines.erase(&c);
         clusters_.erase(&c);
         autoRadius_.erase(&c);
         finExtras_.erase(&c);
@@ -330,8 +331,9 @@ void OrkRocketBuilder::finishTree(Component& root)
 void OrkRocketBuilder::limitWalls(Component& root)
 {
     auto note = [this](const Component& c, const std::string& what) {
+        const auto line = out_.sourceLines.find(&c);
         if (Warnings* w = ctx_.warnings())
-            w->push_back({{ctx_.fileName(), 0, c.name()}, what});
+            w->push_back({{ctx_.fileName(), line == out_.sourceLines.end() ? 0 : line->second, c.name()}, what});
     };
     root.visitMutable([&](Component& c) {
         PropertySet& p = c.mutableProps();
@@ -397,9 +399,16 @@ namespace loft {
 // products of the file's numbers unchecked, and a product can leave a field's range (a part's
 // mass override of 5283495 kg, found by fuzzing the import): the design would fly, but saved as
 // .loft it would not open again. Every field outside its range is brought to the nearest bound
-// (a value no bound can repair, to the field's default), with a warning naming the part.
-void limitToFieldRanges(const OrkXmlContext& ctx, Component& root)
+// (a value no bound can repair, to the field's default), with a warning naming the part, its
+// line and the field.
+void limitToFieldRanges(const OrkXmlContext& ctx, Component& root, const std::map<const Component*, int>& sourceLines)
 {
+    auto lineOf = [&](const Component* c) {
+        for (; c; c = c->parent())
+            if (const auto it = sourceLines.find(c); it != sourceLines.end())
+                return it->second;
+        return 0;
+    };
     root.visitMutable([&](Component& c) {
         PropertySet& p = c.mutableProps();
         for (int i = 0; i < static_cast<int>(p.size()); ++i) {
@@ -413,7 +422,7 @@ void limitToFieldRanges(const OrkXmlContext& ctx, Component& root)
                 limited = s.defaultValue;
             p.set(i, limited);
             if (Warnings* w = ctx.warnings())
-                w->push_back({{ctx.fileName(), 0, c.name() + "/" + s.key},
+                w->push_back({{ctx.fileName(), lineOf(&c), c.name() + "/" + s.key},
                               s.label + " " + why + " (after the file's overrides were applied); limited to "
                                   + std::to_string(limited)});
         }

@@ -29,6 +29,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -545,13 +546,18 @@ void TestOrkImport::massOverrides()
         // fuzzing): limited to the bound with a warning naming the part and field, so that the
         // design saved as .loft reads back.
         Warnings big;
-        const TempOrk t(design(parts, "", "1.10", "<overridemass>5283495</overridemass><overridesubcomponentsmass>false</overridesubcomponentsmass>"));
+        const std::string xml = design(parts, "", "1.10", "<overridemass>5283495</overridemass><overridesubcomponentsmass>false</overridesubcomponentsmass>");
+        const std::size_t tubeAt = xml.rfind("<bodytube", xml.find("<name>B</name>"));
+        QVERIFY(tubeAt != std::string::npos);
+        const int tubeLine = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(tubeAt), '\n'));
+        const TempOrk t(xml);
         const OrkFlight f = readOrkFlight(t.path(), "", &big);
         QCOMPARE(componentNamed(*f.design.rocket, "B")->massProperties().mass_kg, 1e4);
         const bool named = std::any_of(big.begin(), big.end(), [&](const Warning& x) {
-            return x.where.file == t.path() && x.where.field == "B/mass" && x.message.find("limited to") != std::string::npos;
+            return x.where.file == t.path() && x.where.line == tubeLine && x.where.field == "B/mass"
+                   && x.message.find("limited to") != std::string::npos;
         });
-        QVERIFY2(named, "no warning names B/mass");
+        QVERIFY2(named, qPrintable(QString("no warning names B/mass at line %1").arg(tubeLine)));
         const Design back = parseLoft(serializeLoft(f.design), "imported.loft");
         QCOMPARE(componentNamed(*back.rocket, "B")->massProperties().mass_kg, 1e4);
     }
