@@ -291,6 +291,20 @@ MotorMountInfo findDesignMotorMount(const Rocket& rocket)
     return findMotorMount(aft ? *aft : static_cast<const Component&>(rocket));
 }
 
+MotorMountInfo setMotorMount(const PodSet& set)
+{
+    MotorMountInfo mount = findMotorMount(set);
+    if (!mount.found)
+        return mount;
+    const std::vector<LateralOffset> inMount = mount.instances.empty() ? std::vector<LateralOffset>{{}} : mount.instances;
+    std::vector<LateralOffset> at;
+    for (const LateralOffset& i : set.instanceOffsets())
+        for (const LateralOffset& c : inMount)
+            at.push_back({i.y_m + c.y_m, i.z_m + c.z_m});
+    mount.instances = std::move(at);
+    return mount;
+}
+
 std::vector<RecoveryInfo> recoveryDevices(const Component& rocket)
 {
     std::vector<RecoveryInfo> out;

@@ -18,6 +18,8 @@
 
 namespace loft {
 
+class PodSet;
+
 struct BodySegment {
     ComponentType kind = ComponentType::BodyTube;  // NoseCone, BodyTube or Transition
     std::string name;
@@ -148,6 +150,12 @@ MotorMountInfo findMotorMount(const Component& root);
 // The mount of the design's motor: findMotorMount of the rocket's aft-most stage (the whole
 // rocket's if it has no stage). Upper stages hold their own motors in their own mounts.
 MotorMountInfo findDesignMotorMount(const Rocket& rocket);
+// The mount of a pod or booster set's motor (model/PodSet.h): findMotorMount of the set, its
+// `instances` one copy per instance of the set and per cluster tube of the instance's mount,
+// each at the instance's place across the rocket's axis (PodSet::instanceOffsets) plus the
+// tube's own. The one reading of where a set's motors sit, for the flight
+// (sim/FlightSetup.cpp), the stability of each stack (sim/StackStability.h) and the profile.
+MotorMountInfo setMotorMount(const PodSet& set);
 
 struct RecoveryInfo {
     std::string name;

@@ -129,6 +129,19 @@ std::unique_ptr<Rocket> Rocket::cloneRocket() const
     return std::unique_ptr<Rocket>(static_cast<Rocket*>(c.release()));
 }
 
+const Stage* stageOf(const Component* c)
+{
+    for (; c; c = c->parent())
+        if (c->type() == ComponentType::Stage)
+            return static_cast<const Stage*>(c);
+    return nullptr;
+}
+
+Stage* stageOf(Component* c)
+{
+    return const_cast<Stage*>(stageOf(static_cast<const Component*>(c)));
+}
+
 std::unique_ptr<Rocket> rocketOfStages(const Rocket& rocket, size_t first, size_t last)
 {
     std::unique_ptr<Rocket> r = rocket.cloneRocket();

@@ -105,4 +105,9 @@ private:
 // flight flies after each separation and what the stability of each stack is computed on.
 std::unique_ptr<Rocket> rocketOfStages(const Rocket& rocket, size_t first, size_t last);
 
+// The stage holding `c` (itself for a stage); null for the rocket, a null `c` or a part outside
+// any stage (a detached one).
+const Stage* stageOf(const Component* c);
+Stage* stageOf(Component* c);
+
 } // namespace loft

@@ -120,14 +120,6 @@ int selectSimulation(const Document& d, const std::vector<pugi::xml_node>& sims,
                          + (sims.empty() ? std::string("; the file stores none") : "; it has " + names));
 }
 
-// The Loft stage holding `c`, or null.
-Stage* stageOf(Component* c)
-{
-    while (c && c->type() != ComponentType::Stage)
-        c = c->parent();
-    return static_cast<Stage*>(c);
-}
-
 // OpenRocket's ignition event of a stage's motor as Loft's; an unknown one is Automatic, with a
 // warning naming the stage.
 IgnitionEvent orkIgnitionEvent(const OrkXmlContext& ctx, const OrkMountedMotor& m, const std::string& stageName)

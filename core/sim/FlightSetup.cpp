@@ -316,18 +316,13 @@ void applyOptions(FlightSetup& s, const ResolvedDesign& resolved)
     }
 }
 
-// A pod or booster set's motor in the set's mount: one copy per instance (and per cluster tube
-// of the instance's mount), each at its instance's place across the axis, so a symmetric set of
-// like motors pushes on the axis.
-MountedMotor setMotor(const PodSet& set, const MotorMountInfo& mount, const Motor& motor, double ignition_s)
+// A pod or booster set's motor in the set's mount (setMotorMount: one copy per instance and
+// cluster tube, each at its place across the axis), so a symmetric set of like motors pushes on
+// the axis.
+MountedMotor setMotor(const PodSet& set, const MotorMountInfo& setMount, const Motor& motor, double ignition_s)
 {
-    const std::vector<LateralOffset> inMount = mount.instances.empty() ? std::vector<LateralOffset>{{}} : mount.instances;
-    std::vector<LateralOffset> at;
-    for (const LateralOffset& i : set.instanceOffsets())
-        for (const LateralOffset& c : inMount)
-            at.push_back({i.y_m + c.y_m, i.z_m + c.z_m});
-    MountedMotor m{motor, motorForeX(mount, motor), ignition_s, set.name(), {}, {}};
-    m.setInstances(std::move(at));
+    MountedMotor m{motor, motorForeX(setMount, motor), ignition_s, set.name(), {}, {}};
+    m.setInstances(setMount.instances);
     return m;
 }
 
@@ -350,11 +345,12 @@ void addPodMotors(const StagedDesign& sd, const std::vector<const Stage*>& stage
             const Motor* motor = sd.resolved.refs->setMotor(at->second);
             if (!motor)
                 return;
-            const MotorMountInfo mount = findMotorMount(c);
+            const auto& set = static_cast<const PodSet&>(c);
+            const MotorMountInfo mount = setMotorMount(set);
             if (!mount.found)
                 throw InputError({sd.resolved.design.sourcePath, 0, "motor mount"},
                                  "'" + c.name() + "' has no tube to hold its motor");
-            s.motors.push_back(setMotor(static_cast<const PodSet&>(c), mount, *motor, sd.times[indexOf(k)].ignition_s));
+            s.motors.push_back(setMotor(set, mount, *motor, sd.times[indexOf(k)].ignition_s));
         });
 }
 
@@ -488,7 +484,7 @@ std::shared_ptr<const FlightSetup> buildBody(const StagedDesign& sd, const BodyS
         if (!motor)
             continue;
         const BoosterSet& booster = *sd.boosters[b].set;
-        const MotorMountInfo mount = findMotorMount(*set);
+        const MotorMountInfo mount = setMotorMount(static_cast<const PodSet&>(*set));
         if (!mount.found)
             throw InputError({design.sourcePath, 0, "motor mount"},
                              "booster set '" + booster.name() + "' has no tube to hold its motor");

@@ -13,25 +13,33 @@ namespace {
 // the whole rocket holds the design's motor).
 MassProperties loadedMotors(const Rocket& stack, size_t allStages, const Motor* designMotor,
                             const std::vector<const Motor*>& stageMotors,
-                            const std::vector<DesignReferences::SetMotor>* tubeMotors, bool* any)
+                            const std::vector<DesignReferences::SetMotor>* tubeMotors,
+                            const std::vector<DesignReferences::SetMotor>* setMotors, bool* any)
 {
     MassProperties mass;
     *any = false;
     for (size_t i = 0; i < stack.childCount(); ++i) {
         const Component& stage = *stack.child(i);
-        // The motors of the mounts beside the stage's, each in its own tube (the stack starts at
-        // stage 0, so its index paths are the whole rocket's).
-        if (tubeMotors)
-            visitOwnParts(stage, [&](const Component& c) {
-                if (c.type() != ComponentType::InnerTube)
-                    return;
-                const std::vector<int> path = indexPathOf(c);
-                for (const DesignReferences::SetMotor& t : *tubeMotors)
-                    if (t.path == path) {
-                        mass += motorMassInMount(t.motor, mountInfo(c), 0);
-                        *any = true;
-                    }
-            });
+        // The motors of the mounts beside the stage's, each in its own tube, and of its pod and
+        // booster sets, one in each instance (the stack starts at stage 0, so its index paths
+        // are the whole rocket's).
+        visitOwnParts(stage, [&](const Component& c) {
+            const bool tube = c.type() == ComponentType::InnerTube;
+            const std::vector<DesignReferences::SetMotor>* motors = tube ? tubeMotors
+                                                                    : isInstanceSet(c.type()) ? setMotors : nullptr;
+            if (!motors)
+                return;
+            const std::vector<int> path = indexPathOf(c);
+            for (const DesignReferences::SetMotor& t : *motors) {
+                if (t.path != path)
+                    continue;
+                const MotorMountInfo mount = tube ? mountInfo(c) : setMotorMount(static_cast<const PodSet&>(c));
+                if (!mount.found)
+                    throw InputError({"", 0, "motor mount"}, "'" + c.name() + "' has no tube to hold its motor");
+                mass += motorMassInMount(t.motor, mount, 0);
+                *any = true;
+            }
+        });
         const bool aftMost = i + 1 == allStages;
         const Motor* m = aftMost ? designMotor : i < stageMotors.size() ? stageMotors[i] : nullptr;
         if (!m)
@@ -50,7 +58,8 @@ MassProperties loadedMotors(const Rocket& stack, size_t allStages, const Motor* 
 std::vector<StackStability> stackStability(const Rocket& rocket, const Motor* designMotor,
                                            const std::vector<const Motor*>& stageMotors, double mach,
                                            double alpha_rad,
-                                           const std::vector<DesignReferences::SetMotor>* tubeMotors)
+                                           const std::vector<DesignReferences::SetMotor>* tubeMotors,
+                                           const std::vector<DesignReferences::SetMotor>* setMotors)
 {
     std::vector<StackStability> out;
     const size_t n = rocket.childCount();
@@ -76,7 +85,7 @@ std::vector<StackStability> stackStability(const Rocket& rocket, const Motor* de
             s.name += (i ? " + " : "") + rocket.child(i)->name();
         try {
             const std::unique_ptr<Rocket> stack = rocketOfStages(rocket, 0, count - 1);
-            s.motorMass = loadedMotors(*stack, n, designMotor, stageMotors, tubeMotors, &s.hasMotor);
+            s.motorMass = loadedMotors(*stack, n, designMotor, stageMotors, tubeMotors, setMotors, &s.hasMotor);
             s.report = computeStability(*stack, s.hasMotor ? &s.motorMass : nullptr, mach, alpha_rad);
         } catch (const InputError& e) {
             s.error = e.message();

@@ -34,10 +34,12 @@ struct StackStability {
 // stage gives one entry, the rocket as a whole with the design's motor. Never throws: each
 // stack's problem goes to its `error`. `tubeMotors` (resolveTubeMotors of the design; null: none)
 // are the own motors of the inner tubes beside each stage's mount (model/InnerParts.h), each
-// loaded in its tube, as the flight carries them.
+// loaded in its tube, as the flight carries them; `setMotors` (resolveSetMotors; null: none)
+// the motors of the stages' pod and booster sets, one in each instance (setMotorMount).
 std::vector<StackStability> stackStability(const Rocket& rocket, const Motor* designMotor,
                                            const std::vector<const Motor*>& stageMotors, double mach,
                                            double alpha_rad,
-                                           const std::vector<DesignReferences::SetMotor>* tubeMotors = nullptr);
+                                           const std::vector<DesignReferences::SetMotor>* tubeMotors = nullptr,
+                                           const std::vector<DesignReferences::SetMotor>* setMotors = nullptr);
 
 } // namespace loft

@@ -132,6 +132,7 @@ void LiveAnalysis::resetConfigurationMotors()
 {
     configStageMotors_.reset();
     tubeMotors_.reset();
+    setMotors_.reset();
 }
 
 void LiveAnalysis::recompute()
@@ -207,15 +208,23 @@ void LiveAnalysis::recompute()
         const auto& tubeMotors = tubeMotors_.get([&] { return resolveTubeMotors(flown ? *flown : doc_->design()); });
         if (!tubeMotors_.error().isEmpty())
             throw InputError({"", 0, "motor"}, tubeMotors_.error().toStdString());
+        // The pod and booster sets' motors, one in each instance's mount (setMotorMount, as the
+        // flight places them), read the same way.
+        const auto& setMotors = setMotors_.get([&] { return resolveSetMotors(flown ? *flown : doc_->design()); });
+        if (!setMotors_.error().isEmpty())
+            throw InputError({"", 0, "motor"}, setMotors_.error().toStdString());
         visitOwnParts(rocket, [&](const Component& c) {
-            if (c.type() != ComponentType::InnerTube)
+            const bool tube = c.type() == ComponentType::InnerTube;
+            if (!tube && !isInstanceSet(c.type()))
                 return;
             const std::vector<int> path = indexPathOf(c);
-            for (const DesignReferences::SetMotor& t : tubeMotors)
+            for (const DesignReferences::SetMotor& t : tube ? tubeMotors : setMotors)
                 if (t.path == path)
-                    show(shown(t.motor, mountInfo(c)));
+                    if (const MotorMountInfo mount = tube ? mountInfo(c) : setMotorMount(static_cast<const PodSet&>(c));
+                        mount.found)
+                        show(shown(t.motor, mount));
         });
-        a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0, &tubeMotors);
+        a.stacks = stackStability(rocket, motorPtr ? aftMotor : nullptr, upper, a.mach, 0.0, &tubeMotors, &setMotors);
         if (!a.stacks.empty() && a.stacks.front().error.empty())
             a.stability = a.stacks.front().report;
         else

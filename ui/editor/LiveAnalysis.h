@@ -60,9 +60,10 @@ struct DesignAnalysis {
     // Every stage's motor as the profile draws it, each in its stage's mount (motorForeX, as the
     // flight places it), positions in the shown configuration's rocket: the upper stages' own
     // (StackStability's), fore to aft, then the aft-most stage's, then the inner tubes' own
-    // motors in tree order; a cluster's motor once in each of its tubes (centreY_m, as
-    // InternalPart's; depthZ_m its body z, > 0 farther from the viewer, so the profile draws
-    // the far ones first). A pod's or booster set's motor is not drawn.
+    // and the pod and booster sets' motors in tree order; a cluster's motor once in each of its
+    // tubes, a set's once in each instance's mount (setMotorMount) (centreY_m, as InternalPart's;
+    // depthZ_m its body z, > 0 farther from the viewer, so the profile draws the far ones
+    // first).
     struct ShownMotor {
         QString name;
         double foreX_m = 0, length_m = 0, radius_m = 0;
@@ -117,6 +118,8 @@ private:
     // configuration edit).
     ReadOnce<std::vector<std::optional<Motor>>> configStageMotors_;
     ReadOnce<std::vector<DesignReferences::SetMotor>> tubeMotors_;
+    ReadOnce<std::vector<DesignReferences::SetMotor>> setMotors_;  // the pod and booster sets'
+
 };
 
 // The drawable inner parts of a rocket (absolute positions).

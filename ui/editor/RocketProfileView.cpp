@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 namespace loft::ui {
@@ -409,12 +410,11 @@ void RocketProfileView::render(QPainter& p, const QRectF& area) const
     drawDimensions(p, f, g, f.origin.y() + lay.extent * f.scale + 12);
     drawAftView(p, lay, g);
     if (selected_) {
-        const QRectF r = partRectIn(*selected_, lay);
-        if (!r.isEmpty()) {
-            p.setPen(QPen(QColor(255, 140, 0), 2.0));
-            p.setBrush(QColor(255, 170, 0, 50));
-            p.drawRect(r.adjusted(-2, -2, 2, 2));
-        }
+        p.setPen(QPen(QColor(255, 140, 0), 2.0));
+        p.setBrush(QColor(255, 170, 0, 50));
+        for (const QRectF& r : partRectsIn(*selected_, lay))
+            if (!r.isEmpty())
+                p.drawRect(r.adjusted(-2, -2, 2, 2));
     }
 
     // Header line: what a flyer checks first.
@@ -589,7 +589,7 @@ void RocketProfileView::drawAftView(QPainter& p, const Layout& lay, const Rocket
     p.restore();
 }
 
-QRectF RocketProfileView::partRectIn(const ComponentPath& path, const Layout& lay) const
+std::vector<QRectF> RocketProfileView::partRectsIn(const ComponentPath& path, const Layout& lay) const
 {
     const Component* comp = analysis_->document()->component(path);
     if (!comp || comp->type() == ComponentType::Rocket || comp->type() == ComponentType::Stage)
@@ -597,20 +597,26 @@ QRectF RocketProfileView::partRectIn(const ComponentPath& path, const Layout& la
     const Frame& f = lay.side;
     const double x = comp->absoluteX();
     const double len = comp->length();
-    // A part of a pod or booster set is drawn beside the body: found at the instance drawn
-    // highest (axis d cos phi, as drawPods draws it; partAt also tries its mirror image below).
-    // For a set inside a set only the nearest set's offset is taken.
-    double axis = 0;
+    // A part of a pod or booster set is drawn beside the body once per instance, each on its
+    // instance's axis (d cos phi, as drawPods draws it): one rectangle per distinct axis, the
+    // highest first. For a set inside a set only the nearest set's offsets are taken.
+    std::vector<double> axes{0.0};
     for (const Component* a = comp->parent(); a; a = a->parent())
         if (isInstanceSet(a->type())) {
             const auto& set = static_cast<const PodSet&>(*a);
-            axis = -INFINITY;
+            axes.clear();
             for (int i = 0; i < std::max(1, set.instanceCount()); ++i)
-                axis = std::max(axis, set.radialDistance_m() * std::cos(set.instanceAngle_rad(i)));
+                axes.push_back(set.radialDistance_m() * std::cos(set.instanceAngle_rad(i)));
+            std::sort(axes.begin(), axes.end(), std::greater<>());
+            axes.erase(std::unique(axes.begin(), axes.end(), [](double l, double r) { return std::abs(l - r) < 1e-9; }),
+                       axes.end());
             break;
         }
     auto box = [&](double x0, double x1, double r0, double r1) {
-        return QRectF(f.at(x0, axis + r1), f.at(x1, axis + r0)).normalized();
+        std::vector<QRectF> out;
+        for (const double axis : axes)
+            out.push_back(QRectF(f.at(x0, axis + r1), f.at(x1, axis + r0)).normalized());
+        return out;
     };
     if (comp->isBodyComponent()) {
         const double r = std::max(comp->outerRadiusAt(0), comp->outerRadiusAt(len));
@@ -648,7 +654,7 @@ QRectF RocketProfileView::partRectIn(const ComponentPath& path, const Layout& la
             x0 = part.x0_m;
             x1 = part.x0_m + part.length_m;
         }
-    return across ? box(x0, x1, across->first, across->second) : QRectF();
+    return across ? box(x0, x1, across->first, across->second) : std::vector<QRectF>{};
 }
 
 std::optional<RocketProfileView::Layout> RocketProfileView::layout(const QRectF& area) const
@@ -661,10 +667,16 @@ std::optional<RocketProfileView::Layout> RocketProfileView::layout(const QRectF&
 
 QRectF RocketProfileView::partRect(const ComponentPath& path) const
 {
+    const std::vector<QRectF> all = partRects(path);
+    return all.empty() ? QRectF() : all.front();
+}
+
+std::vector<QRectF> RocketProfileView::partRects(const ComponentPath& path) const
+{
     Layout lay;
     if (!layoutFor(analysis_->current(), QRectF(rect()), &lay))
         return {};
-    return partRectIn(path, lay);
+    return partRectsIn(path, lay);
 }
 
 std::optional<ComponentPath> RocketProfileView::partAt(const QPointF& pos) const
@@ -676,22 +688,23 @@ std::optional<ComponentPath> RocketProfileView::partAt(const QPointF& pos) const
     double bestArea = INFINITY;
     analysis_->document()->rocket().visit([&](const Component& c) {
         const ComponentPath path = pathOf(c);
-        QRectF r = partRectIn(path, lay);
-        if (r.isEmpty())
-            return;
         // A part inside the body is hit only well inside its outline, so that a click on the
         // body's edge picks the tube (a packed parachute fills nearly all of its bay).
         const bool inside = !c.isBodyComponent() && !dynamic_cast<const FinSet*>(&c) && c.type() != ComponentType::TubeFinSet
                             && c.type() != ComponentType::LaunchLug && c.type() != ComponentType::RailButton;
-        if (inside)
-            r.adjust(2, 2, -2, -2);
-        // Fins and guides are drawn above and below the axis: test the mirror image too.
-        const QRectF mirrored(QPointF(r.left(), 2 * lay.side.origin.y() - r.bottom()), QSizeF(r.width(), r.height()));
-        const bool hit = r.contains(pos) || mirrored.contains(pos);
-        const double area = r.width() * r.height();
-        if (hit && area < bestArea) {
-            bestArea = area;
-            best = path;
+        for (QRectF r : partRectsIn(path, lay)) {
+            if (r.isEmpty())
+                continue;
+            if (inside)
+                r.adjust(2, 2, -2, -2);
+            // Fins and guides are drawn above and below the axis: test the mirror image too.
+            const QRectF mirrored(QPointF(r.left(), 2 * lay.side.origin.y() - r.bottom()), QSizeF(r.width(), r.height()));
+            const bool hit = r.contains(pos) || mirrored.contains(pos);
+            const double area = r.width() * r.height();
+            if (hit && area < bestArea) {
+                bestArea = area;
+                best = path;
+            }
         }
     });
     return best;

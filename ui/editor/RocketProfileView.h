@@ -54,7 +54,10 @@ public:
     std::optional<ComponentPath> selectedPath() const { return selected_; }
     // Where render() draws into `area`; empty when there is nothing to draw.
     std::optional<Layout> layout(const QRectF& area) const;
-    // Where a part is drawn in the side view (widget coordinates; empty rect if not drawn).
+    // Where a part is drawn in the side view (widget coordinates; empty if not drawn): one
+    // rectangle, or for a part of a pod or booster set one per instance on its own axis across
+    // the view, the highest first (partRect: that one).
+    std::vector<QRectF> partRects(const ComponentPath& path) const;
     QRectF partRect(const ComponentPath& path) const;
     // The rocket's stages the shown configuration switches off (drawn washed out), fore to aft.
     std::vector<ComponentPath> switchedOffStages() const;
@@ -82,7 +85,7 @@ protected:
 
 private:
     static bool layoutFor(const DesignAnalysis& a, const QRectF& area, Layout* lay);
-    QRectF partRectIn(const ComponentPath& path, const Layout& lay) const;
+    std::vector<QRectF> partRectsIn(const ComponentPath& path, const Layout& lay) const;
     void drawAftView(QPainter& p, const Layout& lay, const RocketGeometry& g) const;
     void drawSwitchedOffStages(QPainter& p, const Layout& lay, const RocketGeometry& g) const;
     // True when the as-built position x lies in a stage the shown configuration switches off.

@@ -9,14 +9,6 @@
 
 namespace loft::ui {
 
-const Stage* stageOf(const Component* c)
-{
-    for (; c; c = c->parent())
-        if (c->type() == ComponentType::Stage)
-            return static_cast<const Stage*>(c);
-    return nullptr;
-}
-
 QString whyNoOwnMotor(const InnerTube& tube)
 {
     const Stage* stage = stageOf(&tube);

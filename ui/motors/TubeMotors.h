@@ -42,8 +42,6 @@ QString ignitionText(const loft::MountMotor& m, bool aftMostStage);
 loft::MountMotor withChosenMotor(loft::MountMotor now, const std::string& motorRef, std::optional<double> delay_s,
                                  std::optional<bool> plugged);
 
-// The stage holding `c` (itself for a stage); null for the rocket, null `c` or a detached part.
-const Stage* stageOf(const Component* c);
 // Whether `c`'s stage is the rocket's aft-most (the one that lights at launch).
 bool inAftMostStage(const Component& c);
 

@@ -2,12 +2,16 @@
 // and pods carry motors (../shared/openrocket/examples), imported, saved as .loft and opened
 // again give the same flight as the import flown by its motor references (the same motors in
 // the same mounts: apogee, flight time, every branch and event), and the saved file holds each
-// set's <motor>.
+// set's <motor>. The stability of each stack (the live stability panel's) carries the sets'
+// motors loaded as the flight does.
 #include "NearCompare.h"
 #include "files/DesignFiles.h"
+#include "model/Assembly.h"
 #include "model/PodSet.h"
 #include "sim/FlightSetup.h"
 #include "sim/FlightSimulator.h"
+#include "sim/MotorSetup.h"
+#include "sim/StackStability.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -107,6 +111,40 @@ void checkRoundTrip(const char* file, const char* simulation, const char* setEle
     }
 }
 
+// The full stack's loaded motors (sim/StackStability.h, what the live stability panel shows) are
+// the flight set-up's at launch, mass and CG (FlightSetup::loadedMotorMass, what `loft-cli
+// stability` shows); leaving the sets' motors out takes away each set's motor at its loaded
+// mass once per instance and per tube of the instance's mount (by hand from the motor files).
+void checkStackCarriesSetMotors(const char* file, const char* simulation)
+{
+    const ResolvedDesign r = resolveDesign(openDesign(example(file), nullptr, simulation));
+    const MassProperties flight = makeFlightSetup(r).loadedMotorMass();
+    std::vector<const Motor*> upper;
+    for (const std::optional<Motor>& m : r.refs->stageMotors)
+        upper.push_back(m ? &*m : nullptr);
+    const Motor* aft = r.refs->motor ? &*r.refs->motor : nullptr;
+    const Rocket& rocket = *r.design.rocket;
+    const auto stacks = stackStability(rocket, aft, upper, 0.3, 0, &r.refs->tubeMotors, &r.refs->setMotors);
+    QVERIFY2(stacks[0].error.empty(), stacks[0].error.c_str());
+    LOFT_COMPARE_REL(stacks[0].motorMass.mass_kg, flight.mass_kg, 1e-12);
+    LOFT_COMPARE_ABS(stacks[0].motorMass.cg_m, flight.cg_m, 1e-12);
+
+    double setsLoaded = 0;
+    visitOwnParts(rocket, [&](const Component& c) {
+        if (!isInstanceSet(c.type()))
+            return;
+        if (const Motor* m = r.refs->setMotor(indexPathOf(c))) {
+            const auto& set = static_cast<const PodSet&>(c);
+            const size_t tubes = std::max<size_t>(1, findMotorMount(set).instances.size());
+            setsLoaded += set.instanceCount() * tubes * motorMassAboutNose(*m, 0, 0).mass_kg;
+        }
+    });
+    QVERIFY(setsLoaded > 0);
+    const auto without = stackStability(rocket, aft, upper, 0.3, 0, &r.refs->tubeMotors, nullptr);
+    LOFT_COMPARE_REL(stacks[0].motorMass.mass_kg - without[0].motorMass.mass_kg, setsLoaded, 1e-9);
+    LOFT_COMPARE_REL(stacks[0].report.mass_kg - without[0].report.mass_kg, setsLoaded, 1e-9);
+}
+
 } // namespace
 
 class TestSetMotorRoundTrip : public QObject {
@@ -115,6 +153,11 @@ private slots:
     void boosterSetMotors() { checkRoundTrip("Parallel booster staging.ork", "Simulation 1", "boosterset"); }
     // The pods' two A10-3 beside the booster's B6-4.
     void podMotors() { checkRoundTrip("Pods--powered with recovery deployment.ork", "BoosterOnly [Turn off Sustainer]", "podset"); }
+    void stackStabilityCarriesBoosterSetMotors() { checkStackCarriesSetMotors("Parallel booster staging.ork", "Simulation 1"); }
+    void stackStabilityCarriesPodMotors()
+    {
+        checkStackCarriesSetMotors("Pods--powered with recovery deployment.ork", "Powered Pods with Recovery Devices");
+    }
 };
 
 QTEST_APPLESS_MAIN(TestSetMotorRoundTrip)

@@ -5,6 +5,7 @@
 // booster example: two boosters at 0 and 180 degrees, radial distance d): a click on the main
 // tube beside a booster picks the main tube, not the smaller booster tube of the same length
 // placed on the axis (as before), and a click at d above the axis picks the booster's tube.
+#include "commands/SetPropertyCommand.h"
 #include "editor/DesignEditorPage.h"
 #include "editor/LiveAnalysis.h"
 #include "editor/RocketProfileView.h"
@@ -125,6 +126,50 @@ private slots:
         QCOMPARE(view.partAt(lay->side.at(x, set->radialDistance_m())).value_or(ComponentPath{-1}), pathOf(*boosterTube));
         // And the lower booster, the mirror image.
         QCOMPARE(view.partAt(lay->side.at(x, -set->radialDistance_m())).value_or(ComponentPath{-1}), pathOf(*boosterTube));
+    }
+
+    void everyInstanceOfASetIsFoundWhereItIsDrawn()
+    {
+        // Three boosters at 0, 120 and 240 deg from the top: seen from the side their axes lie
+        // at d and twice at d cos 120 = -d/2 (drawPods). A click on the lower pair's tube finds
+        // the tube, and the selection outlines both places; before, only the highest instance
+        // and its mirror image at -d were tested, so the boosters drawn at -d/2 were not found.
+        DesignDocument doc;
+        doc.open(QStringLiteral(LOFT_SHARED_DIR "/openrocket/examples/Parallel booster staging.ork"));
+        const auto findSet = [&] {
+            const PodSet* found = nullptr;
+            doc.rocket().visit([&](const Component& c) {
+                if (!found && c.type() == ComponentType::BoosterSet)
+                    found = static_cast<const PodSet*>(&c);
+            });
+            return found;
+        };
+        QVERIFY(findSet());
+        doc.undoStack()->push(new SetPropertyCommand(&doc, PropertyTarget::component(pathOf(*findSet())),
+                                                     PodSet::InstanceCountP, false, 3));
+        const PodSet* set = findSet();
+        QCOMPARE(set->instanceCount(), 3);
+        QCOMPARE(set->angleOffset_rad(), 0.0);
+        LiveAnalysis analysis(&doc);
+        RocketProfileView view(&analysis);
+        view.resize(1200, 400);
+        const Component* boosterTube = nullptr;
+        for (const auto& c : set->children())
+            if (c->type() == ComponentType::BodyTube)
+                boosterTube = c.get();
+        QVERIFY(boosterTube);
+        const auto lay = view.layout(QRectF(view.rect()));
+        QVERIFY(lay);
+        const double d = set->radialDistance_m(), r = boosterTube->outerRadiusAt(0);
+        QVERIFY(r < 0.5 * d);  // the lower pair's axis is not inside the mirror image at -d
+        const double x = boosterTube->absoluteX() + 0.15 * boosterTube->length();
+        QCOMPARE(view.partAt(lay->side.at(x, d)).value_or(ComponentPath{-1}), pathOf(*boosterTube));
+        QCOMPARE(view.partAt(lay->side.at(x, -0.5 * d)).value_or(ComponentPath{-1}), pathOf(*boosterTube));
+        const std::vector<QRectF> rects = view.partRects(pathOf(*boosterTube));
+        QCOMPARE(rects.size(), size_t(2));  // two distinct axes: d, and -d/2 twice
+        QVERIFY(rects[0].contains(lay->side.at(x, d)));
+        QVERIFY(rects[1].contains(lay->side.at(x, -0.5 * d)));
+        QVERIFY(!rects[1].contains(lay->side.at(x, 0)));  // each rectangle holds its own instance only
     }
 };
 

@@ -21,6 +21,7 @@
 #include "commands/SetPropertyCommand.h"
 #include "model/Assembly.h"
 #include "model/InnerParts.h"
+#include "model/PodSet.h"
 #include "motors/MotorAssignment.h"
 #include "motors/MotorBrowser.h"
 #include "sim/FlightSetup.h"
@@ -312,6 +313,48 @@ private slots:
             if (p.component == tube)
                 tubeY.push_back(p.centreY_m);
         QCOMPARE(tubeY, drawnY);
+    }
+
+    void stabilityAndProfileCarryThePodsMotors()
+    {
+        // Pods--powered with recovery deployment.ork, its first simulation: motors in the
+        // booster's pod set and the sustainer's beside the stages' own. The panel's launch mass
+        // is the flight's (FlightSetup::massAt(0), every motor loaded), and the profile draws
+        // each set's motor once in each instance, at the instance's place across the axis and
+        // its depth (PodSet::instanceOffsets: the side view's y and z), in the set's mount.
+        DesignDocument doc;
+        doc.open(QStringLiteral(LOFT_SHARED_DIR "/openrocket/examples/Pods--powered with recovery deployment.ork"));
+        LiveAnalysis analysis(&doc);
+        QVERIFY(!analysis.current().stacks.empty());
+        QVERIFY2(analysis.current().stacks.front().error.empty(), analysis.current().stacks.front().error.c_str());
+        const ResolvedDesign r = resolveDesign(doc.design());
+        const FlightSetup s = makeFlightSetup(r);
+        LOFT_COMPARE_REL(analysis.current().stacks.front().report.mass_kg, s.massAt(0).mass_kg, 1e-9);
+
+        int sets = 0;
+        visitOwnParts(*r.design.rocket, [&](const Component& c) {
+            if (!isInstanceSet(c.type()))
+                return;
+            const Motor* m = r.refs->setMotor(indexPathOf(c));
+            if (!m)
+                return;
+            ++sets;
+            const auto& set = static_cast<const PodSet&>(c);
+            const std::vector<LateralOffset> at = set.instanceOffsets();
+            const MotorMountInfo mount = findMotorMount(set);
+            QVERIFY(mount.instances.empty());  // one tube in each instance
+            for (const LateralOffset& place : at) {
+                int drawn = 0;
+                for (const DesignAnalysis::ShownMotor& shown : analysis.current().motors)
+                    drawn += shown.name == QString::fromStdString(m->designation)
+                             && std::abs(shown.foreX_m - motorForeX(mount, *m)) < 1e-12
+                             && std::abs(shown.centreY_m - place.y_m) < 1e-12 && std::abs(shown.depthZ_m - place.z_m) < 1e-12;
+                QCOMPARE(drawn, 1);
+            }
+            // Beside the body, not on its axis.
+            QVERIFY(set.radialDistance_m() > 0);
+        });
+        QVERIFY(sets >= 1);
     }
 
     void flightPageBannerNamesWhatIsNotSimulatedAsDesigned()
