@@ -62,6 +62,37 @@ function(loft_link_without_lto target)
   endif()
 endfunction()
 
+# Profile-guided optimisation (issue 16, docs/performance.md "seventh round"). packaging/build.sh
+# builds loft-cli instrumented (LOFT_PGO=generate), flies the bundled examples with it
+# (packaging/pgo-train.sh writes the profile to LOFT_PGO_DIR), then builds everything with that
+# profile (LOFT_PGO=use): core's libraries and loft-cli are compiled with it, the other targets
+# as before. Only code layout, inlining and branch decisions follow the profile; no -ffast-math,
+# so the results are the same bit for bit (checked: simulate --json of the four examples and a
+# 100,000-run Monte Carlo's JSON). In use, a source edited since the profile was taken is
+# compiled without it for what changed (-Wno-coverage-mismatch), never wrongly.
+set(LOFT_PGO "" CACHE STRING "Profile-guided optimisation of core and loft-cli (GCC): empty (off), generate or use")
+set(LOFT_PGO_DIR "${CMAKE_BINARY_DIR}/pgo-profile" CACHE PATH "Where LOFT_PGO=generate's programs write the profile and use reads it")
+set(LOFT_PGO_FLAGS "")
+if(LOFT_PGO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT (LOFT_SANITIZE OR LOFT_FUZZ))
+  if(LOFT_PGO STREQUAL "generate")
+    set(LOFT_PGO_FLAGS "-fprofile-generate=${LOFT_PGO_DIR}")
+    # Every program linking an instrumented library needs GCC's profiling runtime.
+    add_link_options("-fprofile-generate=${LOFT_PGO_DIR}")
+  elseif(LOFT_PGO STREQUAL "use")
+    # Functions the training never ran keep their ordinary optimisation (partial training).
+    set(LOFT_PGO_FLAGS "-fprofile-use=${LOFT_PGO_DIR}" -fprofile-partial-training -Wno-missing-profile
+        -Wno-coverage-mismatch)
+  else()
+    message(FATAL_ERROR "LOFT_PGO must be empty, generate or use (it is '${LOFT_PGO}')")
+  endif()
+endif()
+function(loft_optimize_with_profile target)
+  if(LOFT_PGO_FLAGS)
+    target_compile_options(${target} PRIVATE ${LOFT_PGO_FLAGS})
+    target_link_options(${target} PRIVATE ${LOFT_PGO_FLAGS})
+  endif()
+endfunction()
+
 # Source-tree locations handed to tests and tools as compile definitions.
 set(LOFT_RESOURCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 get_filename_component(LOFT_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)

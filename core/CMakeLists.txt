@@ -29,6 +29,7 @@ function(loft_add_domain folder)
     if(LOFT_LTO_ACTIVE)  # see LOFT_LTO in the top-level CMakeLists.txt
       target_compile_options(${target} PRIVATE -flto=auto -ffat-lto-objects)
     endif()
+    loft_optimize_with_profile(${target})  # see LOFT_PGO in the top-level CMakeLists.txt
   else()
     add_library(${target} INTERFACE)
     target_include_directories(${target} INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
