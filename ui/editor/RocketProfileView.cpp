@@ -228,12 +228,15 @@ void drawInternals(QPainter& p, const Frame& f, const DesignAnalysis& a)
     }
 }
 
-// `offset`: where the shown configuration's rocket begins (RocketProfileView::shownRocketOffset_m).
-void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis::ShownMotor& m, double offset)
+// `asBuilt`: a position of the shown configuration's rocket in the rocket as built
+// (RocketProfileView::asBuiltX_m); the motor moves with the stage its middle lies in.
+void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis::ShownMotor& m,
+               const std::function<double(double)>& asBuilt)
 {
     if (m.length_m <= 0)
         return;
-    const double x = offset + m.foreX_m;
+    const double middle = m.foreX_m + 0.5 * m.length_m;
+    const double x = asBuilt(middle) - 0.5 * m.length_m;
     const QRectF r(f.at(x, m.centreY_m + m.radius_m), f.at(x + m.length_m, m.centreY_m - m.radius_m));
     p.setPen(QPen(QColor(60, 60, 60), 1.0));
     p.setBrush(QColor(110, 110, 110, 170));
@@ -248,10 +251,10 @@ void drawMotor(QPainter& p, const Frame& f, const DesignAnalysis::ShownMotor& m,
 }
 
 // CG: the usual quartered circle; CP: a circle with a dot (OpenRocket's markers).
-void drawMarkers(QPainter& p, const Frame& f, const DesignAnalysis& a, double offset)
+void drawMarkers(QPainter& p, const Frame& f, const DesignAnalysis& a, const std::function<double(double)>& asBuilt)
 {
     const double rad = 9;
-    const QPointF cg = f.at(offset + a.stability.cg_m, 0);
+    const QPointF cg = f.at(asBuilt(a.stability.cg_m), 0);
     p.setPen(QPen(QColor(20, 60, 160), 1.6));
     p.setBrush(Qt::white);
     p.drawEllipse(cg, rad, rad);
@@ -260,7 +263,7 @@ void drawMarkers(QPainter& p, const Frame& f, const DesignAnalysis& a, double of
     p.drawPie(box, 0, 90 * 16);
     p.drawPie(box, 180 * 16, 90 * 16);
 
-    const QPointF cp = f.at(offset + a.stability.cp_m, 0);
+    const QPointF cp = f.at(asBuilt(a.stability.cp_m), 0);
     p.setPen(QPen(QColor(200, 30, 30), 1.6));
     p.setBrush(Qt::white);
     p.drawEllipse(cp, rad, rad);
@@ -395,7 +398,7 @@ void RocketProfileView::render(QPainter& p, const QRectF& area) const
     drawTubeFins(p, f, g.tubeFins, Pass::Front);
     drawFins(p, f, g.fins, Pass::Front);
     drawPods(p, f, g, Pass::Front);
-    const double offset = shownRocketOffset_m();
+    const auto asBuilt = [this](double x) { return asBuiltX_m(x); };
     // Far to near (passOf: body z > 0 is turned away from the viewer), so a cluster's near
     // motors cover the ones behind them.
     std::vector<const DesignAnalysis::ShownMotor*> motors;
@@ -403,10 +406,10 @@ void RocketProfileView::render(QPainter& p, const QRectF& area) const
         motors.push_back(&m);
     std::stable_sort(motors.begin(), motors.end(), [](const auto* l, const auto* r) { return l->depthZ_m > r->depthZ_m; });
     for (const DesignAnalysis::ShownMotor* m : motors)
-        drawMotor(p, f, *m, offset);
+        drawMotor(p, f, *m, asBuilt);
     drawSwitchedOffStages(p, lay, g);
     if (a.valid)
-        drawMarkers(p, f, a, offset);
+        drawMarkers(p, f, a, asBuilt);
     drawDimensions(p, f, g, f.origin.y() + lay.extent * f.scale + 12);
     drawAftView(p, lay, g);
     if (selected_) {
@@ -492,13 +495,27 @@ bool RocketProfileView::inStageSwitchedOff(double x_m) const
 
 double RocketProfileView::shownRocketOffset_m() const
 {
-    // configuredDesign removes the switched-off stages and the rest stack from the nose again:
-    // the first that flies begins at 0 in its rocket.
+    return asBuiltX_m(0);
+}
+
+double RocketProfileView::asBuiltX_m(double shownX_m) const
+{
+    // configuredDesign removes the switched-off stages and the rest stack from the nose again,
+    // each with its length: the first that flies begins at 0 in its rocket, the next where it
+    // ends. A position moves with the flying stage whose range holds it (the first one's before
+    // it, the last one's past it).
     const std::vector<ComponentPath> off = switchedOffStages();
-    for (const auto& c : analysis_->document()->rocket().children())
-        if (c->type() == ComponentType::Stage && std::find(off.begin(), off.end(), pathOf(*c)) == off.end())
-            return c->absoluteX();
-    return 0;
+    double shownStart = 0, offset = 0;
+    bool first = true;
+    for (const auto& c : analysis_->document()->rocket().children()) {
+        if (c->type() != ComponentType::Stage || std::find(off.begin(), off.end(), pathOf(*c)) != off.end())
+            continue;
+        if (first || shownX_m >= shownStart)
+            offset = c->absoluteX() - shownStart;
+        first = false;
+        shownStart += c->length();
+    }
+    return shownX_m + offset;
 }
 
 // A switched-off stage: everything drawn over its length washed towards the paper, and its body

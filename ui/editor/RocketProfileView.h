@@ -62,9 +62,12 @@ public:
     // The rocket's stages the shown configuration switches off (drawn washed out), fore to aft.
     std::vector<ComponentPath> switchedOffStages() const;
     // Where the shown configuration's rocket begins in the rocket as built: the as-built x of
-    // the fore end of its fore-most stage (0 unless the nose's stage is switched off). Its CG,
-    // CP and motor (positions from its own nose) are drawn this far aft.
+    // the fore end of its fore-most stage (0 unless the nose's stage is switched off).
     double shownRocketOffset_m() const;
+    // Where a position of the shown configuration's rocket (from its own nose) lies in the
+    // rocket as built: shifted with the flying stage whose length holds it, past every stage
+    // switched off fore of it. Its CG, CP and motors are drawn there.
+    double asBuiltX_m(double shownX_m) const;
     // One pod or booster instance in the view from aft: the set (index into
     // RocketGeometry::pods), the instance, its roll angle from the top, its axis and largest
     // radius in widget coordinates of `lay`. What drawAftView draws, in this order.

@@ -14,7 +14,9 @@
 //    at d cos 120 = -d / 2 (none at -d, where a second instance was drawn before); a pod on the
 //    near side (the view is from 270 degrees) and its fins are drawn over the body, a fin seen
 //    edge-on shows its thickness;
-//  - the side view draws the motor of every stage in its mount (the upper stages' own too).
+//  - the side view draws the motor of every stage in its mount (the upper stages' own too);
+//  - with a middle stage switched off, only what lies aft of it is drawn shifted (asBuiltX_m).
+#include "NearCompare.h"
 #include "ComponentNamed.h"
 #include "DesignDocument.h"
 #include "UiTestSupport.h"
@@ -181,6 +183,59 @@ private slots:
         choose(panel.namedConfigurationBox(), QString());
         QVERIFY(view.switchedOffStages().empty());
         QCOMPARE(renderOf(view).pixelColor(inBooster.toPoint()), built.pixelColor(inBooster.toPoint()));
+    }
+
+    void aMiddleStageSwitchedOffShiftsOnlyWhatLiesAftOfIt()
+    {
+        // Three stage low power rocket.ork with a configuration that switches off the middle stage: the rocket
+        // it flies is the sustainer with the booster right behind it (configuredDesign stacks
+        // the flying stages from the nose). A position in the sustainer stays where it is; one
+        // in the booster is drawn the middle stage's length further aft (Stage::length), in the
+        // booster as built. Before, every position moved by the one offset of the fore-most
+        // flying stage (0 here), so the booster's marks sat in the middle stage.
+        DesignDocument doc;
+        const QString path = QStringLiteral(LOFT_SHARED_DIR "/openrocket/examples/Three stage low power rocket.ork");
+        doc.open(path);
+        QCOMPARE(int(doc.rocket().childCount()), 3);
+        Design d(doc.design());
+        d.configurations.push_back({"No middle", {doc.rocket().child(1)->name()}});
+        doc.resetDesign(d, path);
+        LiveAnalysis live(&doc);
+        live.setNamedConfiguration(std::string("No middle"));
+        RocketProfileView view(&live);
+        view.resize(kSize);
+        QCOMPARE(view.switchedOffStages(), std::vector<ComponentPath>{pathOf(*doc.rocket().child(1))});
+        QCOMPARE(view.shownRocketOffset_m(), 0.0);
+        const double lTop = doc.rocket().child(0)->length(), lMiddle = doc.rocket().child(1)->length();
+        QVERIFY(lTop > 0 && lMiddle > 0);
+        QCOMPARE(view.asBuiltX_m(0.5 * lTop), 0.5 * lTop);
+        const double inBottom = lTop + 0.5 * doc.rocket().child(2)->length();  // in the flown rocket
+        LOFT_COMPARE_ABS(view.asBuiltX_m(inBottom), doc.rocket().child(2)->absoluteX() + 0.5 * doc.rocket().child(2)->length(), 1e-12);
+        LOFT_COMPARE_ABS(view.asBuiltX_m(inBottom) - inBottom, lMiddle, 1e-12);
+
+        // The booster's motor (the flown rocket's aft-most, the last the analysis lists) is
+        // drawn where the as-built view draws it, in the booster's mount; not the middle stage's
+        // length further fore, where the one offset put it.
+        QVERIFY2(live.current().valid, qPrintable(live.current().error));
+        QVERIFY(!live.current().motors.empty());
+        const DesignAnalysis::ShownMotor flown = live.current().motors.back();
+        const double flownMiddle = flown.foreX_m + 0.5 * flown.length_m;
+        QVERIFY(flownMiddle > lTop);
+        const auto lay = view.layout(QRectF(QPointF(), QSizeF(kSize)));
+        QVERIFY(lay);
+        const QImage noMiddle = renderOf(view);
+        live.setNamedConfiguration(std::string());  // as built: every stage, positions as built
+        QVERIFY(view.switchedOffStages().empty());
+        const DesignAnalysis::ShownMotor built = live.current().motors.back();
+        QCOMPARE(built.name, flown.name);
+        LOFT_COMPARE_ABS(view.asBuiltX_m(built.foreX_m), built.foreX_m, 0.0);
+        LOFT_COMPARE_ABS(built.foreX_m - flown.foreX_m, lMiddle, 1e-12);
+        const QImage asBuilt = renderOf(view);
+        // Off the motor's label, inside its outline, in both renders; the old place shows none.
+        const QPoint at = lay->side.at(built.foreX_m + 0.15 * built.length_m, 0.6 * built.radius_m).toPoint();
+        const QPoint old = lay->side.at(flown.foreX_m + 0.15 * flown.length_m, 0.6 * flown.radius_m).toPoint();
+        QCOMPARE(noMiddle.pixelColor(at), asBuilt.pixelColor(at));
+        QVERIFY2(noMiddle.pixelColor(old) != noMiddle.pixelColor(at), qPrintable(noMiddle.pixelColor(old).name()));
     }
 
     void theSideViewProjectsEachPod()
