@@ -82,6 +82,17 @@ std::string chooseSustainerMotor(DesignDocument& doc, const ComponentPath& mount
     b.accept();
     return designation;
 }
+// The stability panel's launch mass (the full stack's) is the one the flight starts with
+// (FlightSetup::massAt(0): every motor loaded at its place).
+void checkPanelLaunchMassIsTheFlights(const DesignDocument& doc, const LiveAnalysis& analysis)
+{
+    QVERIFY(!analysis.current().stacks.empty());
+    QVERIFY2(analysis.current().stacks.front().error.empty(), analysis.current().stacks.front().error.c_str());
+    const FlightSetup s = makeFlightSetup(resolveDesign(doc.design()));
+    QVERIFY(s.motors.size() >= 2);
+    LOFT_COMPARE_REL(analysis.current().stacks.front().report.mass_kg, s.massAt(0).mass_kg, 1e-9);
+}
+
 } // namespace
 
 class TestStagingEditor : public QObject {
@@ -270,12 +281,9 @@ private slots:
         DesignDocument doc;
         doc.open(QStringLiteral(LOFT_SHARED_DIR "/openrocket/examples/Airstart timing.ork"));
         LiveAnalysis analysis(&doc);
-        QVERIFY(!analysis.current().stacks.empty());
-        QVERIFY2(analysis.current().stacks.front().error.empty(), analysis.current().stacks.front().error.c_str());
-        const double panel = analysis.current().stacks.front().report.mass_kg;
-        const FlightSetup s = makeFlightSetup(resolveDesign(doc.design()));
-        QVERIFY(s.motors.size() >= 2);
-        LOFT_COMPARE_REL(panel, s.massAt(0).mass_kg, 1e-9);
+        checkPanelLaunchMassIsTheFlights(doc, analysis);
+        if (QTest::currentTestFailed())
+            return;
 
         // The profile draws the tube's own motor inside that tube: one I211W in each of the
         // cluster's three tubes, at the tube's place across the axis (a ring of three about the
@@ -325,11 +333,10 @@ private slots:
         DesignDocument doc;
         doc.open(QStringLiteral(LOFT_SHARED_DIR "/openrocket/examples/Pods--powered with recovery deployment.ork"));
         LiveAnalysis analysis(&doc);
-        QVERIFY(!analysis.current().stacks.empty());
-        QVERIFY2(analysis.current().stacks.front().error.empty(), analysis.current().stacks.front().error.c_str());
+        checkPanelLaunchMassIsTheFlights(doc, analysis);
+        if (QTest::currentTestFailed())
+            return;
         const ResolvedDesign r = resolveDesign(doc.design());
-        const FlightSetup s = makeFlightSetup(r);
-        LOFT_COMPARE_REL(analysis.current().stacks.front().report.mass_kg, s.massAt(0).mass_kg, 1e-9);
 
         int sets = 0;
         visitOwnParts(*r.design.rocket, [&](const Component& c) {
